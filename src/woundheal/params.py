@@ -1,0 +1,270 @@
+"""The parameter set: the paper's Table 1 defaults, their units, validation, YAML in and out.
+
+Every field is given in the unit the paper's table uses (the ``unit`` of its metadata), so a
+config file reads like Table 1. :meth:`Params.internal` converts to the simulator's working units,
+which are micrometres (um), hours (hr) and nanonewtons (nN); energies are nN um (= fJ).
+
+The values the paper leaves open carry the spec's proposal (``../shared/spec/paper-spec.md``
+section 3.15 and section 4); the ``spec`` entry of a field names the item it resolves.
+"""
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+from dataclasses import dataclass, field, fields
+from typing import Any
+
+__all__ = ["Params", "ParamError", "FIELD_INFO", "load_params"]
+
+
+class ParamError(ValueError):
+    """A parameter key or value outside the schema; the message names the key and the range."""
+
+
+def _f(default, unit, lo=None, hi=None, doc="", spec="Table 1", choices=None, kind=None):
+    meta = dict(unit=unit, lo=lo, hi=hi, doc=doc, spec=spec, choices=choices, kind=kind)
+    return field(default=default, metadata=meta)
+
+
+@dataclass(frozen=True)
+class Params:
+    """All model and numerical parameters of one run (units in each field's metadata)."""
+
+    # --- cell mechanics (Eq. 1) ---
+    K: float = _f(0.2, "nN um^-3", 1e-4, 100.0, "area elastic modulus")
+    A0: float = _f(100.0, "um^2", 10.0, 1000.0, "preferred cell area")
+    P0: float = _f(36.0, "um", 0.0, 200.0, "preferred perimeter; gamma = -2 Gamma P0 (A37)")
+    Gamma: float = _f(20.0, "nN um^-1", 1e-3, 1000.0, "contractility (Gamma P^2)")
+    L_star: float = _f(1.0, "um", 0.01, 10.0, "T1 threshold junction length")
+    # --- motility ---
+    f_p: float = _f(2.0, "uN", 0.0, 100.0, "protrusion force per unattached wound vertex")
+    v0: float = _f(10.0, "um hr^-1", 0.0, 200.0, "bulk self-propulsion speed")
+    D_r: float = _f(5.0, "hr^-1", 0.0, 1000.0, "rotational diffusion of bulk polarity")
+    wound_self_propulsion: bool = _f(False, "-", doc="wound cells add mu v0 v_hat (A12 variant)",
+                                     spec="A12", kind="bool")
+    # --- substrate ---
+    rho: float = _f(0.6, "um^-2", 0.05, 5.0, "substrate node density")
+    E_s: float = _f(4.0, "kPa", 0.01, 1000.0, "substrate Young's modulus; k_s = sqrt(3) E_s h_s / 2")
+    nu: float = _f(1.0 / 3.0, "-", 0.0, 0.49, "Poisson ratio (fixed by the lattice; stress law only)")
+    mu: float = _f(7.2e4, "nN s um^-1", 1.0, 1e8, "vertex friction (A01: nN s/um, not nN/(um s))",
+                   spec="A01")
+    mu_s: float = _f(-1.0, "nN s um^-1", -1.0, 1e8, "substrate node friction; -1 means equal to mu",
+                     spec="A02")
+    h_s: float = _f(5.0, "um", 0.1, 100.0, "substrate thickness")
+    substrate: str = _f("elastic", "-", doc="elastic (node friction), quasistatic or rigid",
+                        spec="A02", choices=("elastic", "quasistatic", "rigid"))
+    substrate_margin: float = _f(30.0, "um", 5.0, 200.0, "substrate beyond the tissue box; outer ring fixed",
+                                 spec="A07")
+    # --- focal adhesions ---
+    k_f: float = _f(4e5, "nN um^-1", 1.0, 1e9, "adhesion spring stiffness (explicit integrator only)")
+    k_off: float = _f(25.0, "hr^-1", 0.0, 1e4, "unbinding rate")
+    k_on: float = _f(500.0, "hr^-1", 0.0, 1e5, "binding rate")
+    adhesion: str = _f("constant", "-", doc="constant k_off, catch (slip-signed, A21) or catch_printed",
+                       spec="A21", choices=("constant", "catch", "catch_printed"))
+    catch_k0: float = _f(25.0, "hr^-1", 0.0, 1e4, "catch-bond k0", spec="3.10")
+    catch_k1: float = _f(0.006, "hr^-1", 0.0, 1e4, "catch-bond k1", spec="3.10")
+    catch_f0: float = _f(3.125, "uN", 1e-4, 1e3, "catch-bond f0", spec="3.10")
+    catch_f1: float = _f(0.6944, "uN", 1e-4, 1e3, "catch-bond f1", spec="3.10")
+    bind_snap: bool = _f(False, "-", doc="wound vertices snap onto the node (l0 = 0; A22 variant)",
+                         spec="A22", kind="bool")
+    probability: str = _f("exponential", "-", doc="per-step probability 1-exp(-k dt) or linear k dt",
+                          spec="A15", choices=("exponential", "linear"))
+    # --- wound ---
+    R: float = _f(15.0, "um", 1.0, 60.0, "wound radius (equivalent radius for non-circles)")
+    AR: float = _f(1.0, "-", 1.0, 10.0, "ellipse aspect ratio at fixed area pi R^2")
+    shape: str = _f("circle", "-", doc="circle, ellipse (AR) or flower r = R0 (1 + eps cos 4 phi)",
+                    spec="A19", choices=("circle", "ellipse", "flower"))
+    flower_eps: float = _f(0.2, "-", 0.0, 0.5, "flower concavity epsilon", spec="A19")
+    gamma_ps: float = _f(300.0, "nN", 0.0, 1e5, "purse-string line tension on PS wound edges")
+    k_p: float = _f(4.0, "hr^-1", 0.0, 1e6, "crawl -> purse-string switching rate")
+    switching: str = _f("stochastic", "-", doc="stochastic (rate k_p) or curvature (threshold kappa_star)",
+                        spec="3.9", choices=("stochastic", "curvature"))
+    kappa_star: float = _f(0.05, "um^-1", -10.0, 10.0, "curvature-sensing threshold", spec="A17")
+    # --- tissue ---
+    N: int = _f(150, "cells", 3, 5000, "cells remaining after wounding (A06)", spec="A06", kind="int")
+    n_lloyd: int = _f(5, "-", 0, 100, "Lloyd iterations of the initial Voronoi tissue", spec="A06", kind="int")
+    relax_time: float = _f(30.0, "min", 0.0, 600.0, "active pre-wound relaxation", spec="A06")
+    pin_outer: bool = _f(False, "-", doc="pin the tissue's outer boundary (A05 alternative)",
+                         spec="A05", kind="bool")
+    # --- topology ---
+    t1: bool = _f(True, "-", doc="T1 transitions on (S10 Fig switches them off)", kind="bool")
+    L_max: float = _f(1.5, "um", 0.2, 20.0, "subdivide edges longer than this", spec="A08")
+    L_min: float = _f(0.5, "um", 0.05, 10.0, "merge edges shorter than this (2-valent vertices)", spec="A08")
+    # --- numerics ---
+    dt: float = _f(3.6, "s", 1e-4, 360.0, "time step of kinetics, topology and mechanics")
+    integrator: str = _f("rigid_bonds", "-", doc="rigid_bonds (k_f -> inf, A03a) or explicit (sub-stepped)",
+                         spec="A03", choices=("rigid_bonds", "explicit"))
+    explicit_substeps: int = _f(40, "-", 1, 100000, "explicit sub-steps per dt", spec="A03", kind="int")
+    t_max: float = _f(360.0, "min", 0.1, 10000.0, "cap on simulated time (censoring)", spec="A04")
+    closure_fraction: float = _f(0.01, "-", 1e-4, 0.5, "closure when A <= this * A(0)", spec="A04")
+    max_step_displacement: float = _f(0.5, "um", 1e-3, 100.0,
+                                      "a vertex moving further in one step stops the run")
+    # --- output ---
+    frame_interval: int = _f(10, "steps", 1, 100000, "steps between recorded frames", kind="int")
+    output_geometry: bool = _f(True, "-", doc="record vertex positions, cell polygons, bonds", kind="bool")
+    output_substrate: bool = _f(False, "-", doc="record substrate node displacements", kind="bool")
+    substrate_every: int = _f(1, "frames", 1, 100000, "record displacements every this many frames",
+                              kind="int")
+    grid_spacing: float = _f(1.0, "um", 0.1, 10.0, "square traction grid spacing h_g", spec="A27")
+    strain_energy_every: int = _f(1, "frames", 1, 100000,
+                                  "compute the grid strain energy every this many frames", kind="int")
+
+    # ------------------------------------------------------------------ validation
+    def __post_init__(self):
+        for f in fields(self):
+            _check(f, getattr(self, f.name))
+        if self.L_min * 2.0 > self.L_max:
+            raise ParamError(f"L_min={self.L_min} must be at most L_max/2={self.L_max / 2} "
+                             "(hysteresis between subdivision and merging, A08)")
+
+    # ------------------------------------------------------------------ derived quantities
+    @property
+    def gamma(self) -> float:
+        """Interfacial tension gamma = -2 Gamma P0 (nN)."""
+        return -2.0 * self.Gamma * self.P0
+
+    @property
+    def p0(self) -> float:
+        """Target shape index P0 / sqrt(A0)."""
+        return self.P0 / math.sqrt(self.A0)
+
+    def internal(self) -> dict:
+        """Parameters in working units (um, hr, nN)."""
+        mu = self.mu / 3600.0  # nN s/um -> nN hr/um
+        mu_s = mu if self.mu_s < 0 else self.mu_s / 3600.0
+        a = math.sqrt(2.0 / (math.sqrt(3.0) * self.rho))
+        E_s = self.E_s  # kPa == nN/um^2
+        return dict(
+            K=self.K, A0=self.A0, P0=self.P0, Gamma=self.Gamma, gamma=self.gamma,
+            L_star=self.L_star, f_p=self.f_p * 1e3, v0=self.v0, D_r=self.D_r,
+            rho=self.rho, a=a, E_s=E_s, nu=self.nu, h_s=self.h_s,
+            k_s=math.sqrt(3.0) * E_s * self.h_s / 2.0,
+            mu=mu, mu_s=mu_s, k_f=self.k_f, k_off=self.k_off, k_on=self.k_on,
+            catch_k0=self.catch_k0, catch_k1=self.catch_k1,
+            catch_f0=self.catch_f0 * 1e3, catch_f1=self.catch_f1 * 1e3,
+            R=self.R, AR=self.AR, gamma_ps=self.gamma_ps, k_p=self.k_p, kappa_star=self.kappa_star,
+            dt=self.dt / 3600.0, t_max=self.t_max / 60.0, relax_time=self.relax_time / 60.0,
+            L_max=self.L_max, L_min=self.L_min, max_step_displacement=self.max_step_displacement,
+        )
+
+    # ------------------------------------------------------------------ I/O
+    def replace(self, **changes) -> "Params":
+        """A copy with ``changes`` applied (validated; unknown keys raise ParamError)."""
+        unknown = set(changes) - set(FIELD_INFO)
+        if unknown:
+            raise ParamError(_unknown_msg(sorted(unknown)[0]))
+        return dataclasses.replace(self, **{k: _coerce(k, v) for k, v in changes.items()})
+
+    def to_dict(self) -> dict:
+        return dataclasses.asdict(self)
+
+    def to_json(self) -> str:
+        return json.dumps(self.to_dict(), sort_keys=True)
+
+    @classmethod
+    def from_dict(cls, d: dict | None) -> "Params":
+        return cls().replace(**(d or {}))
+
+    @classmethod
+    def from_yaml(cls, path) -> "Params":
+        import yaml
+
+        with open(path) as fh:
+            d = yaml.safe_load(fh) or {}
+        if not isinstance(d, dict):
+            raise ParamError(f"{path}: a parameter file must be a mapping of key: value")
+        return cls.from_dict(d)
+
+    def to_yaml(self, path) -> None:
+        import yaml
+
+        with open(path, "w") as fh:
+            yaml.safe_dump(self.to_dict(), fh, sort_keys=False)
+
+    def differences(self) -> dict:
+        """The fields that differ from the paper defaults."""
+        base = Params()
+        return {k: v for k, v in self.to_dict().items() if getattr(base, k) != v}
+
+
+FIELD_INFO: dict[str, dict] = {f.name: dict(f.metadata, default=f.default, type=f.type)
+                               for f in fields(Params)}
+
+
+def _unknown_msg(key: str) -> str:
+    import difflib
+
+    close = difflib.get_close_matches(key, FIELD_INFO, n=3)
+    hint = f"; did you mean {', '.join(close)}?" if close else ""
+    return f"unknown parameter '{key}'{hint} (see `woundheal params` for the list)"
+
+
+def _coerce(key: str, value: Any):
+    """Turn strings from the command line into the field's type."""
+    info = FIELD_INFO[key]
+    default = info["default"]
+    if isinstance(value, str):
+        s = value.strip()
+        if isinstance(default, bool):
+            if s.lower() in ("1", "true", "yes", "on"):
+                return True
+            if s.lower() in ("0", "false", "no", "off"):
+                return False
+            raise ParamError(f"parameter '{key}' must be true or false, got '{value}'")
+        if isinstance(default, int) and not isinstance(default, bool):
+            try:
+                return int(float(s)) if float(s).is_integer() else float(s)
+            except ValueError:
+                raise ParamError(f"parameter '{key}' must be an integer, got '{value}'") from None
+        if isinstance(default, float):
+            try:
+                return float(s)
+            except ValueError:
+                raise ParamError(f"parameter '{key}' must be a number ({info['unit']}), got '{value}'") from None
+        return s
+    if isinstance(default, float) and isinstance(value, int) and not isinstance(value, bool):
+        return float(value)
+    return value
+
+
+def _check(f, value):
+    m = f.metadata
+    name = f.name
+    default = f.default
+    if isinstance(default, bool):
+        if not isinstance(value, bool):
+            raise ParamError(f"parameter '{name}' must be true or false, got {value!r}")
+        return
+    if m.get("choices"):
+        if value not in m["choices"]:
+            raise ParamError(f"parameter '{name}' must be one of {', '.join(m['choices'])}; got {value!r}")
+        return
+    if isinstance(default, int):
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ParamError(f"parameter '{name}' must be an integer in [{m['lo']}, {m['hi']}], got {value!r}")
+    elif isinstance(default, float):
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ParamError(f"parameter '{name}' must be a number in [{m['lo']}, {m['hi']}] "
+                             f"{m['unit']}, got {value!r}")
+        if not math.isfinite(value):
+            raise ParamError(f"parameter '{name}' must be finite, got {value!r}")
+    lo, hi = m.get("lo"), m.get("hi")
+    if lo is not None and value < lo or hi is not None and value > hi:
+        raise ParamError(f"parameter '{name}' = {value} is outside the allowed range "
+                         f"[{lo}, {hi}] {m['unit']}")
+
+
+def load_params(config: str | None = None, sets: list[str] | None = None) -> Params:
+    """Parameters from an optional YAML file and ``KEY=VALUE`` overrides (command-line form)."""
+    p = Params.from_yaml(config) if config else Params()
+    changes = {}
+    for s in sets or []:
+        if "=" not in s:
+            raise ParamError(f"--set expects KEY=VALUE, got '{s}'")
+        k, v = s.split("=", 1)
+        k = k.strip()
+        if k not in FIELD_INFO:
+            raise ParamError(_unknown_msg(k))
+        changes[k] = v
+    return p.replace(**changes)
