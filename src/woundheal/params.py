@@ -98,7 +98,7 @@ class Params:
     explicit_substeps: int = _f(40, "-", 1, 100000, "explicit sub-steps per dt", spec="A03", kind="int")
     t_max: float = _f(360.0, "min", 0.1, 10000.0, "cap on simulated time (censoring)", spec="A04")
     closure_fraction: float = _f(0.01, "-", 1e-4, 0.5, "closure when A <= this * A(0)", spec="A04")
-    max_step_displacement: float = _f(0.5, "um", 1e-3, 100.0,
+    max_step_displacement: float = _f(1.0, "um", 1e-3, 100.0,
                                       "a vertex moving further in one step stops the run")
     # --- output ---
     frame_interval: int = _f(10, "steps", 1, 100000, "steps between recorded frames", kind="int")

@@ -1,0 +1,102 @@
+"""Calibration of the protrusion force (claim C03, A39): one isolated cell on the default
+substrate with a fixed polarity p, protruding with f_p (1 - sigma) p at the vertices with
+p . (x - c) > 0; every other force as in the full model with v0 = 0.
+
+``single_cell_speed`` returns the centroid speed (um/hr) averaged after a transient, and
+``calibrate_f_p`` bisects f_p to a target speed (the paper calibrated to about 15 um/hr).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .energy import cell_forces
+from .geometry import cell_geometry
+from .motility import single_cell_protrusion
+from .params import Params
+from .simulate import Simulation
+from .state import SimState
+from . import topology
+
+__all__ = ["single_cell_speed", "calibrate_f_p", "single_cell_state"]
+
+
+def single_cell_state(A0: float, P0: float, L_max: float) -> SimState:
+    """A regular polygon of area A0 (um^2) with edges near L_max / 1.5 (um)."""
+    R = math.sqrt(A0 / math.pi)
+    n = max(6, int(round(2 * math.pi * R / (0.75 * L_max))))
+    # area of a regular n-gon with circumradius Rc: n Rc^2 sin(2 pi / n) / 2
+    Rc = math.sqrt(2 * A0 / (n * math.sin(2 * math.pi / n)))
+    ph = 2 * np.pi * np.arange(n) / n
+    return SimState.from_polygons(Rc * np.cos(ph), Rc * np.sin(ph), [list(range(n))])
+
+
+class _SingleCell(Simulation):
+    def __init__(self, params, seed, direction):
+        self.direction = np.asarray(direction, float) / np.linalg.norm(direction)
+        st = single_cell_state(params.A0, params.P0, params.L_max)
+        super().__init__(params, seed, state=st, require_wound=False)
+
+    def forces(self, bs, seg):
+        st, ip = self.st, self.ip
+        fx = np.zeros(st.capacity)
+        fy = np.zeros(st.capacity)
+        cell_forces(st.cells, st.cell_n, st.x, st.y, ip["K"], ip["A0"], ip["Gamma"], ip["gamma"], fx, fy)
+        _, _, cx, cy = cell_geometry(st.cells, st.cell_n, st.x, st.y)
+        single_cell_protrusion(st.cells, st.cell_n, st.bound, cx, cy, st.x, st.y,
+                               self.direction[0], self.direction[1], ip["f_p"], fx, fy)
+        fnx = np.zeros(st.rx.shape[0])
+        fny = np.zeros(st.rx.shape[0])
+        if self.substrate_moves:
+            from .substrate import spring_forces
+
+            spring_forces(st.rx, st.ry, st.spring_a, st.spring_b, ip["k_s"], ip["a"], fnx, fny)
+        return fx, fy, fnx, fny
+
+
+def single_cell_speed(params: Params | None = None, seed: int = 0, duration_min: float = 120.0,
+                      transient_min: float = 10.0, direction=(1.0, 0.0)) -> dict:
+    """Centroid speed (um/hr) of an isolated crawling cell with fixed polarity (C03).
+
+    Returns speed, its component along the polarity, and the centroid track (um, min)."""
+    p = (params or Params()).replace(v0=0.0, t1=False, substrate_margin=40.0)
+    sim = _SingleCell(p, seed, direction)
+    dt_min = sim.ip["dt"] * 60.0
+    n_tr = int(round(transient_min / dt_min))
+    n_run = int(round(duration_min / dt_min))
+    track = []
+    for s in range(n_tr + n_run + 1):
+        if s >= n_tr and (s - n_tr) % 10 == 0:
+            _, _, cx, cy = cell_geometry(sim.st.cells, sim.st.cell_n, sim.st.x, sim.st.y)
+            track.append((sim.st.t * 60.0, cx[0], cy[0]))
+        sim.step()
+    tr = np.array(track)
+    d = tr[-1, 1:] - tr[0, 1:]
+    T = (tr[-1, 0] - tr[0, 0]) / 60.0
+    return dict(speed=float(np.hypot(*d) / T), speed_along=float(d @ sim.direction / T),
+                track=tr, f_p=p.f_p)
+
+
+def calibrate_f_p(target: float = 15.0, params: Params | None = None, seeds=(0, 1, 2),
+                  lo: float = 0.5, hi: float = 20.0, tol: float = 0.5, duration_min: float = 120.0):
+    """Bisect f_p (uN) so that the seed-mean single-cell speed is ``target`` um/hr (+- tol)."""
+    base = params or Params()
+
+    def speed(fp):
+        return float(np.mean([single_cell_speed(base.replace(f_p=fp), s, duration_min)["speed_along"]
+                              for s in seeds]))
+
+    s_lo, s_hi = speed(lo), speed(hi)
+    if not s_lo <= target <= s_hi:
+        raise ValueError(f"target {target} um/hr outside [{s_lo:.2f}, {s_hi:.2f}] for f_p in [{lo}, {hi}] uN")
+    for _ in range(30):
+        mid = 0.5 * (lo + hi)
+        s = speed(mid)
+        if abs(s - target) <= tol:
+            return mid, s
+        if s < target:
+            lo = mid
+        else:
+            hi = mid
+    return mid, s

@@ -1,0 +1,133 @@
+"""Cell energy (Eq. 1), purse-string line tension, and their analytic forces, side by side.
+
+    E_i  = K (A_i - A0)^2 + Gamma P_i^2 + gamma P_i,      gamma = -2 Gamma P0   (Eq. 1, A37)
+    E_ps = gamma_ps * sum of the wound-edge lengths of purse-string cells     (A14)
+
+Forces are F = -dE/dx (nN) with, for a CCW cell and its vertex k between k-1 and k+1,
+    dA/dx_k = (y_{k+1} - y_{k-1}, x_{k-1} - x_{k+1}) / 2,
+    dP/dx_k = e(k-1 -> k) - e(k -> k+1).
+Energies in nN um. The tissue energy reported in trajectories is the non-negative form
+sum_i K (A_i - A0)^2 + Gamma (P_i - P0)^2 (A40), which differs from Eq. 1 by -Gamma P0^2 per cell.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+__all__ = ["cell_energy", "cell_forces", "purse_string_energy", "purse_string_forces",
+           "tissue_energy"]
+
+
+@njit(cache=True)
+def cell_energy(cells, cell_n, x, y, K, A0, Gamma, gamma):
+    """Total Eq. 1 energy sum_i K (A_i - A0)^2 + Gamma P_i^2 + gamma P_i (nN um)."""
+    e = 0.0
+    for i in range(cell_n.shape[0]):
+        n = cell_n[i]
+        if n == 0:
+            continue
+        a2 = 0.0
+        per = 0.0
+        for k in range(n):
+            u = cells[i, k]
+            v = cells[i, (k + 1) % n]
+            a2 += x[u] * y[v] - x[v] * y[u]
+            dx = x[v] - x[u]
+            dy = y[v] - y[u]
+            per += math.sqrt(dx * dx + dy * dy)
+        A = 0.5 * a2
+        e += K * (A - A0) ** 2 + Gamma * per * per + gamma * per
+    return e
+
+
+@njit(cache=True)
+def tissue_energy(cells, cell_n, x, y, K, A0, Gamma, P0):
+    """sum_i K (A_i - A0)^2 + Gamma (P_i - P0)^2 (nN um; A40)."""
+    e = 0.0
+    for i in range(cell_n.shape[0]):
+        n = cell_n[i]
+        if n == 0:
+            continue
+        a2 = 0.0
+        per = 0.0
+        for k in range(n):
+            u = cells[i, k]
+            v = cells[i, (k + 1) % n]
+            a2 += x[u] * y[v] - x[v] * y[u]
+            dx = x[v] - x[u]
+            dy = y[v] - y[u]
+            per += math.sqrt(dx * dx + dy * dy)
+        e += K * (0.5 * a2 - A0) ** 2 + Gamma * (per - P0) ** 2
+    return e
+
+
+@njit(cache=True)
+def cell_forces(cells, cell_n, x, y, K, A0, Gamma, gamma, fx, fy):
+    """Add -dE/dx of Eq. 1 (nN) to ``fx, fy``; returns the cell areas (um^2)."""
+    nc = cell_n.shape[0]
+    areas = np.zeros(nc)
+    for i in range(nc):
+        n = cell_n[i]
+        if n == 0:
+            continue
+        a2 = 0.0
+        per = 0.0
+        for k in range(n):
+            u = cells[i, k]
+            v = cells[i, (k + 1) % n]
+            a2 += x[u] * y[v] - x[v] * y[u]
+            dx = x[v] - x[u]
+            dy = y[v] - y[u]
+            per += math.sqrt(dx * dx + dy * dy)
+        A = 0.5 * a2
+        areas[i] = A
+        ca = 2.0 * K * (A - A0)
+        cp = 2.0 * Gamma * per + gamma
+        for k in range(n):
+            u = cells[i, k]
+            vp = cells[i, (k - 1 + n) % n]
+            vn = cells[i, (k + 1) % n]
+            dAx = 0.5 * (y[vn] - y[vp])
+            dAy = 0.5 * (x[vp] - x[vn])
+            ex1 = x[u] - x[vp]
+            ey1 = y[u] - y[vp]
+            l1 = math.sqrt(ex1 * ex1 + ey1 * ey1)
+            ex2 = x[vn] - x[u]
+            ey2 = y[vn] - y[u]
+            l2 = math.sqrt(ex2 * ex2 + ey2 * ey2)
+            dPx = ex1 / l1 - ex2 / l2
+            dPy = ey1 / l1 - ey2 / l2
+            fx[u] -= ca * dAx + cp * dPx
+            fy[u] -= ca * dAy + cp * dPy
+    return areas
+
+
+@njit(cache=True)
+def purse_string_energy(ps_u, ps_v, n_ps, x, y, gamma_ps):
+    """gamma_ps times the total length of the purse-string edges (nN um)."""
+    e = 0.0
+    for s in range(n_ps):
+        dx = x[ps_v[s]] - x[ps_u[s]]
+        dy = y[ps_v[s]] - y[ps_u[s]]
+        e += math.sqrt(dx * dx + dy * dy)
+    return gamma_ps * e
+
+
+@njit(cache=True)
+def purse_string_forces(ps_u, ps_v, n_ps, x, y, gamma_ps, fx, fy):
+    """Add the cable force gamma_ps e(u->v) at u and gamma_ps e(v->u) at v for each PS edge (nN)."""
+    for s in range(n_ps):
+        u = ps_u[s]
+        v = ps_v[s]
+        dx = x[v] - x[u]
+        dy = y[v] - y[u]
+        l = math.sqrt(dx * dx + dy * dy)
+        if l == 0.0:
+            continue
+        c = gamma_ps / l
+        fx[u] += c * dx
+        fy[u] += c * dy
+        fx[v] -= c * dx
+        fy[v] -= c * dy

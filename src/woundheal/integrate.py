@@ -1,0 +1,188 @@
+"""The mechanical time step and its treatment of the stiff adhesion springs (Section 3.16 item 5,
+A03).
+
+With the paper's k_f = 4e5 nN/um, mu = 20 nN hr/um and dt = 3.6 s, dt k_f / mu = 20 (40 with
+node friction): explicit Euler diverges. The default scheme, ``rigid_bonds``, takes the
+k_f -> infinity limit of the paper's bond energy (k_f/2)(|x - r| - l0)^2 exactly: a bond is a rod
+of length l0 pivoting at its node. With n the unit bond vector and P = n n^T (P = I for l0 = 0),
+the over-damped balance of a node j and the vertices bound to it is
+
+    mu v_a = F_a + lambda_a n_a,       mu_s V_j = F_j - sum_a lambda_a n_a,
+    (v_a - V_j) . n_a = 0
+
+which gives the 2 x 2 solve per node
+
+    (mu_s I + mu sum_a P_a) V_j = F_j + sum_a P_a F_a,
+    v_a = P_a V_j + (I - P_a) F_a / mu,
+
+and the force the bond exerts on the node (the traction source) P_a (F_a - mu V_j). Positions
+then advance by Euler and each bound vertex is projected back to distance l0 from its node.
+Every remaining term is far inside its explicit stability limit at dt = 3.6 s (spec 3.16 item 5).
+
+``explicit`` integrates the finite-k_f springs with plain Euler sub-steps (the reference used to
+validate ``rigid_bonds``; dt_sub = dt/40 = 0.09 s is stable).
+
+Units: um, hr, nN; friction in nN hr/um.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+__all__ = ["rigid_bond_step", "explicit_bond_forces", "euler_move", "L0_PIN"]
+
+L0_PIN = 1e-9  # um: a bond shorter than this pins the vertex to the node (no pivot direction)
+
+
+@njit(cache=True)
+def rigid_bond_step(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, fnx, fny, node_fixed,
+                    mu, mu_s, substrate_moves, dt, bond_fx, bond_fy):
+    """Advance vertices and substrate nodes by one step with rigid bonds.
+
+    ``fx, fy``: all non-bond forces on vertices; ``fnx, fny``: spring forces on nodes (nN).
+    ``substrate_moves`` False gives the rigid substrate (nodes fixed). Updates positions in
+    place, writes the bond forces on the nodes, and returns the largest vertex displacement (um).
+    """
+    nn = rx.shape[0]
+    m11 = np.full(nn, mu_s)
+    m12 = np.zeros(nn)
+    m22 = np.full(nn, mu_s)
+    b1 = fnx.copy()
+    b2 = fny.copy()
+    nxv = np.zeros(n_vert)
+    nyv = np.zeros(n_vert)
+    for v in range(n_vert):
+        if not alive[v] or bound[v] == 0:
+            continue
+        j = node[v]
+        if l0[v] > L0_PIN:
+            dx = x[v] - rx[j]
+            dy = y[v] - ry[j]
+            d = math.sqrt(dx * dx + dy * dy)
+            nx_ = dx / d
+            ny_ = dy / d
+            nxv[v] = nx_
+            nyv[v] = ny_
+            fn = fx[v] * nx_ + fy[v] * ny_
+            m11[j] += mu * nx_ * nx_
+            m12[j] += mu * nx_ * ny_
+            m22[j] += mu * ny_ * ny_
+            b1[j] += fn * nx_
+            b2[j] += fn * ny_
+        else:
+            m11[j] += mu
+            m22[j] += mu
+            b1[j] += fx[v]
+            b2[j] += fy[v]
+    Vx = np.zeros(nn)
+    Vy = np.zeros(nn)
+    if substrate_moves:
+        for j in range(nn):
+            if node_fixed[j]:
+                continue
+            det = m11[j] * m22[j] - m12[j] * m12[j]
+            if det <= 0.0:
+                continue
+            Vx[j] = (m22[j] * b1[j] - m12[j] * b2[j]) / det
+            Vy[j] = (m11[j] * b2[j] - m12[j] * b1[j]) / det
+    dmax = 0.0
+    for v in range(n_vert):
+        if not alive[v]:
+            continue
+        if bound[v] == 0:
+            vx = fx[v] / mu
+            vy = fy[v] / mu
+        else:
+            j = node[v]
+            if l0[v] > L0_PIN:
+                nx_ = nxv[v]
+                ny_ = nyv[v]
+                vn = Vx[j] * nx_ + Vy[j] * ny_
+                fn = fx[v] * nx_ + fy[v] * ny_
+                vx = vn * nx_ + (fx[v] - fn * nx_) / mu
+                vy = vn * ny_ + (fy[v] - fn * ny_) / mu
+                # force on the node: P (F - mu V)
+                bn = fn - mu * vn
+                bond_fx[v] = bn * nx_
+                bond_fy[v] = bn * ny_
+            else:
+                vx = Vx[j]
+                vy = Vy[j]
+                bond_fx[v] = fx[v] - mu * Vx[j]
+                bond_fy[v] = fy[v] - mu * Vy[j]
+        x[v] += vx * dt
+        y[v] += vy * dt
+        dd = math.sqrt(vx * vx + vy * vy) * dt
+        if dd > dmax or dd != dd:
+            dmax = dd if dd == dd else np.inf
+    for j in range(nn):
+        rx[j] += Vx[j] * dt
+        ry[j] += Vy[j] * dt
+    # project bound vertices back onto their rods (second-order drift of the pivot)
+    for v in range(n_vert):
+        if not alive[v] or bound[v] == 0:
+            continue
+        j = node[v]
+        if l0[v] > L0_PIN:
+            dx = x[v] - rx[j]
+            dy = y[v] - ry[j]
+            d = math.sqrt(dx * dx + dy * dy)
+            if d > 0.0:
+                x[v] = rx[j] + l0[v] * dx / d
+                y[v] = ry[j] + l0[v] * dy / d
+        else:
+            x[v] = rx[j]
+            y[v] = ry[j]
+    return dmax
+
+
+@njit(cache=True)
+def explicit_bond_forces(n_vert, alive, bound, node, l0, x, y, rx, ry, k_f, fx, fy, fnx, fny,
+                         bond_fx, bond_fy):
+    """Add the finite-stiffness bond forces: -k_f (l - l0) d/l on the vertex, the opposite on the
+    node (recorded in ``bond_fx, bond_fy``)."""
+    for v in range(n_vert):
+        if not alive[v] or bound[v] == 0:
+            continue
+        j = node[v]
+        dx = x[v] - rx[j]
+        dy = y[v] - ry[j]
+        l = math.sqrt(dx * dx + dy * dy)
+        if l > 0.0:
+            c = k_f * (l - l0[v]) / l
+            gx = c * dx
+            gy = c * dy
+        else:
+            gx = 0.0
+            gy = 0.0
+        fx[v] -= gx
+        fy[v] -= gy
+        fnx[j] += gx
+        fny[j] += gy
+        bond_fx[v] = gx
+        bond_fy[v] = gy
+
+
+@njit(cache=True)
+def euler_move(n_vert, alive, x, y, fx, fy, mu, dt, rx, ry, fnx, fny, node_fixed, mu_s,
+               substrate_moves):
+    """Plain explicit Euler for vertices and nodes; returns the largest vertex displacement."""
+    dmax = 0.0
+    for v in range(n_vert):
+        if not alive[v]:
+            continue
+        dx = fx[v] / mu * dt
+        dy = fy[v] / mu * dt
+        x[v] += dx
+        y[v] += dy
+        dd = math.sqrt(dx * dx + dy * dy)
+        if dd > dmax or dd != dd:
+            dmax = dd if dd == dd else np.inf
+    if substrate_moves:
+        for j in range(rx.shape[0]):
+            if not node_fixed[j]:
+                rx[j] += fnx[j] / mu_s * dt
+                ry[j] += fny[j] / mu_s * dt
+    return dmax

@@ -1,0 +1,92 @@
+"""``woundheal run`` (one simulation to a netCDF trajectory) and ``woundheal params``."""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+
+
+def add_subparser(sub) -> None:
+    from .params import FIELD_INFO
+
+    keys = ", ".join(FIELD_INFO)
+    p = sub.add_parser(
+        "run", help="simulate one wound to closure and write its trajectory",
+        description="Simulate one wound closing under the full model (paper Table 1 defaults) and "
+                    "write the run as a netCDF trajectory (docs/trajectory-format.md).",
+        epilog=f"Parameter keys for --set (see `woundheal params` for units and ranges): {keys}",
+        formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--config", metavar="FILE", help="YAML file of parameter overrides (key: value)")
+    p.add_argument("--set", dest="sets", metavar="KEY=VALUE", action="append", default=[],
+                   help="override one parameter, e.g. --set k_p=1000 --set E_s=16 (repeatable)")
+    p.add_argument("--seed", type=int, default=0, help="replicate seed (default 0): drives the "
+                   "initial tissue, polarity noise, adhesion kinetics and mode switching")
+    p.add_argument("--out", required=True, metavar="RUN.nc", help="trajectory file to write")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=_run)
+
+    q = sub.add_parser("params", help="list every parameter with its default, unit and range")
+    q.set_defaults(func=_params)
+
+
+def _progress_printer(quiet: bool):
+    if quiet:
+        return None
+    tty = sys.stderr.isatty()
+    t0 = time.perf_counter()
+    last = [0.0]
+
+    def cb(step, n_max, frac):
+        now = time.perf_counter()
+        if tty:
+            if now - last[0] > 0.1:
+                last[0] = now
+                done = int(30 * step / n_max)
+                sys.stderr.write(f"\r[{'#' * done}{'.' * (30 - done)}] step {step}/{n_max} "
+                                 f"A/A0 = {frac:.3f}  {now - t0:.1f} s")
+                sys.stderr.flush()
+        elif now - last[0] > 10.0:  # a log line every 10 s when not on a terminal
+            last[0] = now
+            sys.stderr.write(f"step {step}/{n_max} A/A0 = {frac:.3f} wall {now - t0:.1f} s\n")
+            sys.stderr.flush()
+
+    return cb
+
+
+def _run(args) -> int:
+    from .params import ParamError, load_params
+
+    try:
+        params = load_params(args.config, args.sets)
+    except (ParamError, OSError) as e:
+        print(f"woundheal run: {e}", file=sys.stderr)
+        return 2
+    from .simulate import SimulationError, simulate
+    from .trajectory import write
+
+    t0 = time.perf_counter()
+    try:
+        ds = simulate(params, seed=args.seed, progress=_progress_printer(args.quiet))
+    except SimulationError as e:
+        if not args.quiet and sys.stderr.isatty():
+            sys.stderr.write("\n")
+        print(f"woundheal run: {e}", file=sys.stderr)
+        return 1
+    if not args.quiet and sys.stderr.isatty():
+        sys.stderr.write("\n")
+    write(ds, args.out)
+    tc = float(ds.closure_time)
+    closed = "closed at t_c = %.1f min" % tc if ds.attrs["closed"] else (
+        "not closed by t_max = %.0f min (censored)" % params.t_max)
+    print(f"{args.out}: {closed}; {ds.attrs['n_steps']} steps, {time.perf_counter() - t0:.1f} s wall")
+    return 0
+
+
+def _params(args) -> int:
+    from .params import FIELD_INFO
+
+    for k, m in FIELD_INFO.items():
+        rng = f"[{m['lo']}, {m['hi']}]" if m.get("lo") is not None else (
+            "{" + ", ".join(m["choices"]) + "}" if m.get("choices") else "")
+        print(f"{k:24s} {m['default']!s:>12} {m['unit']:12s} {rng:22s} {m['doc']} ({m['spec']})")
+    return 0

@@ -1,0 +1,278 @@
+"""The simulation loop: one wound from t = 0 to closure (or the time cap), in the Methods order
+(Section 3.13):
+
+1. adhesion update (unbinding, binding to the nearest node)
+2. edge refinement (subdivide, merge)
+3. T1 transitions
+4. mode update (crawl -> purse-string at rate k_p, or the curvature rule)
+5. move vertices (Eq. 2, Eq. 3) and substrate nodes
+6. diffuse bulk polarities
+7. record a frame every ``frame_interval`` steps; stop at closure (A04).
+
+``simulate(params, seed)`` returns the trajectory as an ``xarray.Dataset`` (see
+``docs/trajectory-format.md``). Working units um, hr, nN; the trajectory reports minutes.
+"""
+from __future__ import annotations
+
+import math
+import time as _time
+
+import numpy as np
+
+from . import topology
+from .adhesion import bind_all, step_probability, update_adhesions
+from .energy import cell_forces, purse_string_forces
+from .geometry import cell_geometry
+from .integrate import euler_move, explicit_bond_forces, rigid_bond_step
+from .motility import (active_forces, purse_string_edges, segment_curvatures,
+                       update_modes_curvature, update_modes_stochastic, wound_segments)
+from .params import Params
+from .state import SimState
+from .substrate import (boundary_nodes, build_node_grid, lattice_springs, make_lattice,
+                        spring_forces)
+from .tissue import make_wounded_tissue
+
+__all__ = ["simulate", "SimulationError", "Simulation"]
+
+
+class SimulationError(RuntimeError):
+    """A run that went wrong: NaN, an inverted cell, a runaway displacement. The message names
+    the step, the quantity and the parameters, and gives advice."""
+
+
+def setup_substrate(st: SimState, p: Params, ip: dict) -> None:
+    """The spring lattice under the tissue: bounding box plus ``substrate_margin`` (A07)."""
+    n = st.n_vert
+    x, y = st.x[:n][st.alive[:n]], st.y[:n][st.alive[:n]]
+    m = p.substrate_margin
+    lat = make_lattice(x.min() - m, x.max() + m, y.min() - m, y.max() + m, ip["a"])
+    st.lattice = lat
+    st.r0x, st.r0y = lat.reference_positions()
+    st.rx, st.ry = st.r0x.copy(), st.r0y.copy()
+    st.node_fixed = boundary_nodes(lat)
+    st.spring_a, st.spring_b = lattice_springs(lat)
+
+
+class Simulation:
+    """One run's loop; ``simulate`` is the usual entry point. Holds the state, the RNG and the
+    parameters; ``step()`` advances by dt."""
+
+    def __init__(self, params: Params | None = None, seed: int = 0, state: SimState | None = None,
+                 require_wound: bool = True):
+        self.p = p = params or Params()
+        self.ip = ip = p.internal()
+        self.seed = int(seed)
+        # separate streams: the tissue depends only on (seed, tissue parameters), so grid cells
+        # that share a seed share their initial tissue (common random numbers, A46)
+        self.rng_tissue = np.random.default_rng([self.seed, 0])
+        self.rng = np.random.default_rng([self.seed, 1])
+        t0 = _time.perf_counter()
+        if state is None:
+            state, self.tissue_diag = make_wounded_tissue(p, self.rng_tissue, ip)
+        else:
+            self.tissue_diag = {}
+        self.tissue_time = _time.perf_counter() - t0
+        self.st = st = state
+        if st.lattice is None:
+            setup_substrate(st, p, ip)
+        self.substrate_moves = p.substrate == "elastic"
+        if p.substrate == "quasistatic":
+            raise NotImplementedError(
+                "substrate='quasistatic' is not implemented yet; use 'elastic' (default) or 'rigid'")
+        g = build_node_grid(st.rx, st.ry, st.lattice)
+        bind_all(st.alive, st.n_vert, st.x, st.y, st.rx, st.ry, st.bound, st.node, st.l0,
+                 g.x0, g.y0, g.h, g.nbx, g.nby, g.start, g.items)
+        self.p_off = step_probability(p.k_off, ip["dt"], p.probability)
+        self.p_on = step_probability(p.k_on, ip["dt"], p.probability)
+        # switching is min(1, k_p dt) per step as S1 Fig writes it, so k_p = 1000 switches every
+        # wound cell at the first update (A15)
+        self.p_switch = min(1.0, p.k_p * ip["dt"])
+        self.t1_events: list[tuple] = []
+        self.bs = topology.boundary(st)
+        self.initial_wound_area = self.wound_area(self.bs)
+        if require_wound and not self.initial_wound_area > 0:
+            raise SimulationError("the initial tissue has no wound")
+        self.closed = False
+        self.stop_reason = ""
+        # t = 0: every wound-edge cell crawls (Section 3.12 step 5)
+        self.seg = wound_segments(st.cells, st.cell_n, self.bs[0], st.x, st.y)
+        update_modes_stochastic(st.mode, self.seg[3] > 0, 0.0, np.ones(st.n_cells))
+        self.max_disp = 0.0
+        self.closure_time = math.nan
+        self.closure_time_5pct = math.nan
+
+    # ------------------------------------------------------------------ helpers
+    @staticmethod
+    def wound_area(bs) -> float:
+        kind, area = bs[4], bs[5]
+        return float(-area[kind == 1].sum())
+
+    def _error(self, what: str, advice: str = "") -> SimulationError:
+        st, p = self.st, self.p
+        diff = p.differences()
+        return SimulationError(
+            f"step {st.step} (t = {st.t * 60:.2f} min, seed {self.seed}): {what}. "
+            f"Parameters differing from the paper defaults: {diff or 'none'}."
+            + (f" {advice}" if advice else ""))
+
+    # ------------------------------------------------------------------ one step
+    def step(self) -> None:
+        st, p, ip, rng = self.st, self.p, self.ip, self.rng
+        n = st.n_vert
+        # 1. adhesions
+        u_off = rng.random(n)
+        u_on = rng.random(n)
+        g = build_node_grid(st.rx, st.ry, st.lattice)
+        update_adhesions(st.alive, n, st.x, st.y, st.rx, st.ry, st.bound, st.node, st.l0,
+                         st.bond_fx, st.bond_fy, u_off, u_on, self.p_off, self.p_on,
+                         p.adhesion != "constant", p.adhesion == "catch_printed",
+                         ip["catch_k0"], ip["catch_k1"], ip["catch_f0"], ip["catch_f1"], ip["dt"],
+                         p.probability == "linear", p.bind_snap, self.bs[1], g.x0, g.y0, g.h,
+                         g.nbx, g.nby, g.start, g.items)
+        # 2. refinement
+        topology.refine(st, ip["L_max"], ip["L_min"], ip["L_star"], self.bs)
+        bs = topology.boundary(st)
+        # 3. T1 transitions
+        if p.t1:
+            eu, ev, ek, ec = topology.t1_step(st, ip["L_star"], st.mode, ip["K"], ip["A0"],
+                                              ip["Gamma"], ip["gamma"], ip["gamma_ps"], bs,
+                                              L_new_min=ip["L_min"])
+            if eu.size:
+                tmin = st.t * 60.0
+                for q in range(eu.size):
+                    self.t1_events.append((tmin, int(ek[q]), int(st.vid[eu[q]]), int(st.vid[ev[q]]),
+                                           tuple(int(c) for c in ec[q])))
+                st.t1_total += int(eu.size)
+                bs = topology.boundary(st)
+        self.bs = bs
+        edge_flag, v_flag = bs[0], bs[1]
+        # 4. modes
+        seg_cell, seg_start, seg_len, wlen = wound_segments(st.cells, st.cell_n, edge_flag, st.x, st.y)
+        on_wound = wlen > 0
+        u_mode = rng.random(st.n_cells)
+        if p.switching == "stochastic":
+            update_modes_stochastic(st.mode, on_wound, self.p_switch, u_mode)
+        else:
+            kap = segment_curvatures(st.cells, st.cell_n, seg_cell, seg_start, seg_len, st.x, st.y)
+            update_modes_curvature(st.mode, on_wound, seg_cell, kap, seg_len.astype(np.float64),
+                                   ip["kappa_star"])
+        self.seg = (seg_cell, seg_start, seg_len, wlen)
+        # 5. move
+        if p.integrator == "rigid_bonds":
+            fx, fy, fnx, fny = self.forces(bs, self.seg)
+            dmax = rigid_bond_step(st.n_vert, st.alive, st.bound, st.node, st.l0, st.x, st.y,
+                                   st.rx, st.ry, fx, fy, fnx, fny, st.node_fixed, ip["mu"],
+                                   ip["mu_s"], self.substrate_moves, ip["dt"], st.bond_fx, st.bond_fy)
+        else:
+            dmax = self._explicit_substeps(bs)
+        self.max_disp = dmax
+        if not np.isfinite(dmax):
+            raise self._error("a vertex position became NaN or infinite",
+                              "Reduce dt or check the parameters for extreme values.")
+        if dmax > ip["max_step_displacement"]:
+            raise self._error(
+                f"a vertex moved {dmax:.3g} um in one step (limit max_step_displacement = "
+                f"{ip['max_step_displacement']} um)",
+                f"dt = {p.dt} s is too large for these forces; try dt <= "
+                f"{p.dt * ip['max_step_displacement'] / dmax:.3g} s.")
+        # 6. polarity diffusion
+        if ip["D_r"] > 0:
+            st.theta += math.sqrt(2.0 * ip["D_r"] * ip["dt"]) * rng.standard_normal(st.n_cells)
+        st.t += ip["dt"]
+        st.step += 1
+
+    def forces(self, bs, seg):
+        """Non-bond forces on vertices (cells, purse-string, activity) and spring forces on nodes."""
+        st, p, ip = self.st, self.p, self.ip
+        cap = st.capacity
+        fx = np.zeros(cap)
+        fy = np.zeros(cap)
+        areas = cell_forces(st.cells, st.cell_n, st.x, st.y, ip["K"], ip["A0"], ip["Gamma"],
+                            ip["gamma"], fx, fy)
+        if areas.min() <= 0.0:
+            i = int(np.argmin(areas))
+            raise self._error(f"cell {i} inverted (area {areas[i]:.3g} um^2)",
+                              "Cells collapse when forces outrun the time step: reduce dt, or "
+                              "check gamma_ps, f_p and K.")
+        edge_flag, v_flag = bs[0], bs[1]
+        pu, pv, nps = purse_string_edges(st.cells, st.cell_n, edge_flag, st.mode)
+        if nps:
+            purse_string_forces(pu, pv, nps, st.x, st.y, ip["gamma_ps"], fx, fy)
+        _, _, cx, cy = cell_geometry(st.cells, st.cell_n, st.x, st.y)
+        seg_cell, seg_start, seg_len, _ = seg
+        active_forces(st.cells, st.cell_n, st.vc, st.vcn, v_flag, st.mode, st.theta, st.bound,
+                      seg_cell, seg_start, seg_len, cx, cy, st.x, st.y, ip["mu"] * ip["v0"],
+                      ip["f_p"], p.wound_self_propulsion, fx, fy, st.n_vert)
+        fnx = np.zeros(st.rx.shape[0])
+        fny = np.zeros(st.rx.shape[0])
+        if self.substrate_moves:
+            spring_forces(st.rx, st.ry, st.spring_a, st.spring_b, ip["k_s"], ip["a"], fnx, fny)
+        return fx, fy, fnx, fny
+
+    def _explicit_substeps(self, bs) -> float:
+        st, ip = self.st, self.ip
+        n_sub = self.p.explicit_substeps
+        h = ip["dt"] / n_sub
+        x0 = st.x.copy()
+        y0 = st.y.copy()
+        for _ in range(n_sub):
+            fx, fy, fnx, fny = self.forces(bs, self.seg)
+            explicit_bond_forces(st.n_vert, st.alive, st.bound, st.node, st.l0, st.x, st.y, st.rx,
+                                 st.ry, ip["k_f"], fx, fy, fnx, fny, st.bond_fx, st.bond_fy)
+            d = euler_move(st.n_vert, st.alive, st.x, st.y, fx, fy, ip["mu"], h, st.rx, st.ry,
+                           fnx, fny, st.node_fixed, ip["mu_s"], self.substrate_moves)
+            if not np.isfinite(d):
+                return np.inf
+        n = st.n_vert
+        live = st.alive[:n]
+        disp = np.hypot(st.x[:n] - x0[:n], st.y[:n] - y0[:n])[live]
+        return float(disp.max()) if disp.size else 0.0
+
+    # ------------------------------------------------------------------ run
+    def run(self, recorder=None, progress=None):
+        """Step until closure or t_max; ``recorder.record(sim)`` is called every frame."""
+        p, ip = self.p, self.ip
+        n_max = int(math.ceil(ip["t_max"] / ip["dt"] - 1e-9))
+        A0w = self.initial_wound_area
+        t5 = math.nan
+        tc = math.nan
+        if recorder is not None:
+            recorder.record(self)
+        for s in range(n_max):
+            self.step()
+            A = self.wound_area(self.bs)
+            n_wound_v = int(np.sum(self.bs[1][:self.st.n_vert] == 1))
+            if math.isnan(t5) and A <= 0.05 * A0w:
+                t5 = self.st.t * 60.0
+            done = A <= p.closure_fraction * A0w or n_wound_v <= 3
+            if recorder is not None and (self.st.step % p.frame_interval == 0 or done):
+                recorder.record(self)
+            if progress is not None:
+                progress(self.st.step, n_max, A / A0w)
+            if done:
+                tc = self.st.t * 60.0
+                if math.isnan(t5):
+                    t5 = tc
+                self.closed = True
+                self.stop_reason = ("area below closure_fraction" if A <= p.closure_fraction * A0w
+                                    else "wound polygon down to 3 vertices")
+                break
+        else:
+            self.stop_reason = "t_max reached (censored)"
+        self.closure_time = tc
+        self.closure_time_5pct = t5
+        return self
+
+
+def simulate(params: Params | None = None, seed: int = 0, progress=None):
+    """Simulate one wound to closure; returns the trajectory ``xarray.Dataset``.
+
+    ``progress(step, n_max, area_fraction)`` is called after every step when given.
+    """
+    from .trajectory import Recorder
+
+    t0 = _time.perf_counter()
+    sim = Simulation(params, seed)
+    rec = Recorder(sim)
+    sim.run(rec, progress)
+    return rec.to_dataset(sim, wall_time=_time.perf_counter() - t0)

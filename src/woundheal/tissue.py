@@ -1,0 +1,412 @@
+"""The initial tissue: a relaxed Voronoi monolayer (A06), the wound shapes (circle, ellipse,
+flower; A19, A20) and wound creation (Section 3.12, A36).
+
+Construction, for a target of N cells after wounding:
+1. Seed points uniformly in a disk holding N + N_w cells of area A0, where N_w covers the wound
+   and its ragged edge; Lloyd-relax the Voronoi tessellation ``n_lloyd`` times, with the points
+   mirrored across the disk's rim so the patch has a free, roughly circular outer boundary (A05).
+2. Refine edges to L_max, minimise the energy, then run ``relax_time`` of bulk activity (v0, D_r,
+   T1s) with no substrate and no wound.
+3. Remove every cell with a vertex inside the wound curve, then keep the N cells whose centroids
+   are nearest the centre; project the hole's vertices radially onto the curve and minimise the
+   energy with them constrained to slide along it (A36).
+Lengths in um; the wound is centred at the origin.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+from scipy.spatial import Voronoi
+
+from .energy import cell_energy, cell_forces
+from .geometry import cell_geometry
+from .mesh import MeshError, check_mesh
+from .motility import BULK
+from .state import SimState
+from . import topology
+
+__all__ = ["wound_radius_at", "wound_curve", "voronoi_tissue", "make_wounded_tissue", "TissueError"]
+
+
+class TissueError(RuntimeError):
+    """The initial tissue could not be built with the requested parameters."""
+
+
+# ----------------------------------------------------------------------------- wound shapes
+def wound_radius_at(phi, shape: str, R: float, AR: float = 1.0, eps: float = 0.0):
+    """Polar radius r(phi) (um) of the target wound curve, area pi R^2 for every shape.
+
+    circle: R; ellipse: semi-axes a = R sqrt(AR) (along x), b = R / sqrt(AR);
+    flower: R0 (1 + eps cos 4 phi), R0 = R / sqrt(1 + eps^2 / 2) (SHAPES, A19).
+    """
+    phi = np.asarray(phi, float)
+    if shape == "circle":
+        return np.full_like(phi, R)
+    if shape == "ellipse":
+        a = R * math.sqrt(AR)
+        b = R / math.sqrt(AR)
+        return a * b / np.sqrt((b * np.cos(phi)) ** 2 + (a * np.sin(phi)) ** 2)
+    if shape == "flower":
+        R0 = R / math.sqrt(1.0 + eps * eps / 2.0)
+        return R0 * (1.0 + eps * np.cos(4.0 * phi))
+    raise ValueError(f"unknown wound shape {shape!r}")
+
+
+def wound_curve(shape: str, R: float, AR: float = 1.0, eps: float = 0.0, n: int = 720):
+    """Closed polygon (x, y) sampling the target curve CCW."""
+    phi = np.linspace(0, 2 * np.pi, n, endpoint=False)
+    r = wound_radius_at(phi, shape, R, AR, eps)
+    return r * np.cos(phi), r * np.sin(phi)
+
+
+def _inside_curve(x, y, shape, R, AR, eps):
+    r = np.hypot(x, y)
+    return r < wound_radius_at(np.arctan2(y, x), shape, R, AR, eps)
+
+
+# ----------------------------------------------------------------------------- Voronoi patch
+def _mirror(points, R_d):
+    r = np.hypot(points[:, 0], points[:, 1])
+    r = np.maximum(r, 1e-9)
+    return points * ((2 * R_d - r) / r)[:, None]
+
+
+def voronoi_tissue(n_cells: int, A0: float, n_lloyd: int, rng: np.random.Generator):
+    """A Voronoi patch of ``n_cells`` cells in a disk of area n_cells A0 (um), Lloyd-relaxed.
+
+    Returns vertex coordinates and CCW loops (lists of vertex indices)."""
+    R_d = math.sqrt(n_cells * A0 / math.pi)
+    r = R_d * np.sqrt(rng.random(n_cells))
+    ph = 2 * np.pi * rng.random(n_cells)
+    pts = np.column_stack([r * np.cos(ph), r * np.sin(ph)])
+    for it in range(n_lloyd + 1):
+        vor = Voronoi(np.vstack([pts, _mirror(pts, R_d)]))
+        if it == n_lloyd:
+            break
+        new = np.empty_like(pts)
+        for i in range(n_cells):
+            reg = vor.regions[vor.point_region[i]]
+            poly = vor.vertices[reg]
+            new[i] = _poly_centroid(poly)
+        rr = np.hypot(new[:, 0], new[:, 1])
+        scale = np.minimum(1.0, 0.999 * R_d / np.maximum(rr, 1e-12))
+        pts = new * scale[:, None]
+    used = {}
+    loops = []
+    for i in range(n_cells):
+        reg = vor.regions[vor.point_region[i]]
+        if -1 in reg or len(reg) < 3:
+            raise TissueError("unbounded Voronoi cell in the initial tissue")
+        loop = [used.setdefault(v, len(used)) for v in reg]
+        loops.append(loop)
+    inv = np.empty(len(used), np.int64)
+    for k, v in used.items():
+        inv[v] = k
+    xy = vor.vertices[inv]
+    x, y = xy[:, 0].copy(), xy[:, 1].copy()
+    for loop in loops:
+        px, py = x[loop], y[loop]
+        if np.sum(px * np.roll(py, -1) - np.roll(px, -1) * py) < 0:
+            loop.reverse()
+    return x, y, loops
+
+
+def _poly_centroid(poly):
+    x, y = poly[:, 0], poly[:, 1]
+    cr = x * np.roll(y, -1) - np.roll(x, -1) * y
+    a = cr.sum() / 2
+    if abs(a) < 1e-12:
+        return poly.mean(axis=0)
+    return np.array([((x + np.roll(x, -1)) * cr).sum() / (6 * a),
+                     ((y + np.roll(y, -1)) * cr).sum() / (6 * a)])
+
+
+# ----------------------------------------------------------------------------- relaxation
+def _forces_free(st, ip, mu_v0, polar):
+    fx = np.zeros(st.capacity)
+    fy = np.zeros(st.capacity)
+    cell_forces(st.cells, st.cell_n, st.x, st.y, ip["K"], ip["A0"], ip["Gamma"], ip["gamma"], fx, fy)
+    if mu_v0 != 0.0 and polar:
+        from .motility import active_forces
+
+        bs = topology.boundary(st)
+        _, _, cx, cy = cell_geometry(st.cells, st.cell_n, st.x, st.y)
+        empty = np.zeros(0, np.int64)
+        active_forces(st.cells, st.cell_n, st.vc, st.vcn, bs[1], st.mode, st.theta, st.bound,
+                      empty, empty, empty, cx, cy, st.x, st.y, mu_v0, 0.0, False, fx, fy, st.n_vert)
+    return fx, fy
+
+
+def relax(st, ip, n_steps, dt, mu_v0=0.0, D_r=0.0, rng=None, t1=True, constrain=None,
+          refine_every=1):
+    """Over-damped relaxation without substrate: mu dx/dt = F (+ self-propulsion when mu_v0 > 0).
+
+    ``constrain(st)`` is applied after each move (used to keep wound vertices on the target
+    curve). Returns the final maximum force magnitude (nN) on unconstrained vertices.
+    """
+    fmax = np.inf
+    mu = ip["mu"]
+    for s in range(n_steps):
+        if s % refine_every == 0:
+            topology.refine(st, ip["L_max"], ip["L_min"], ip["L_star"])
+            if t1:
+                topology.t1_step(st, ip["L_star"], st.mode, ip["K"], ip["A0"], ip["Gamma"],
+                                 ip["gamma"], 0.0, L_new_min=ip["L_min"])
+        fx, fy = _forces_free(st, ip, mu_v0, True)
+        n = st.n_vert
+        alive = st.alive[:n]
+        # cap the per-step move: the Voronoi start has very short edges with large forces
+        step = dt / mu
+        dx = fx[:n] * step
+        dy = fy[:n] * step
+        d = np.hypot(dx, dy)
+        cap = 0.2
+        scale = np.where(d > cap, cap / np.maximum(d, 1e-300), 1.0)
+        st.x[:n] += np.where(alive, dx * scale, 0.0)
+        st.y[:n] += np.where(alive, dy * scale, 0.0)
+        if constrain is not None:
+            free = constrain(st, fx, fy)
+        else:
+            free = alive
+        fmax = float(np.max(np.hypot(fx[:n], fy[:n])[free])) if np.any(free) else 0.0
+        if D_r > 0 and rng is not None:
+            st.theta += math.sqrt(2 * D_r * dt) * rng.standard_normal(st.n_cells)
+    return fmax
+
+
+@njit(cache=True)
+def _energy_grad(z, cells, cell_n, live, K, A0, Gamma, gamma, wv, wr_phi_fn_kind, R, AR, eps, k_pen,
+                 x, y):
+    """Eq. 1 energy (nN um) of the live vertices packed in z, plus a radial penalty holding the
+    vertices ``wv`` on the wound curve; and its gradient."""
+    m = live.shape[0]
+    for q in range(m):
+        x[live[q]] = z[2 * q]
+        y[live[q]] = z[2 * q + 1]
+    fx = np.zeros(x.shape[0])
+    fy = np.zeros(x.shape[0])
+    e = cell_energy(cells, cell_n, x, y, K, A0, Gamma, gamma)
+    cell_forces(cells, cell_n, x, y, K, A0, Gamma, gamma, fx, fy)
+    for t in range(wv.shape[0]):
+        v = wv[t]
+        r = math.hypot(x[v], y[v])
+        phi = math.atan2(y[v], x[v])
+        if wr_phi_fn_kind == 0:
+            rc = R
+        elif wr_phi_fn_kind == 1:
+            a = R * math.sqrt(AR)
+            b = R / math.sqrt(AR)
+            rc = a * b / math.sqrt((b * math.cos(phi)) ** 2 + (a * math.sin(phi)) ** 2)
+        else:
+            rc = R / math.sqrt(1.0 + eps * eps / 2.0) * (1.0 + eps * math.cos(4.0 * phi))
+        d = r - rc
+        e += 0.5 * k_pen * d * d
+        if r > 0:
+            fx[v] -= k_pen * d * x[v] / r
+            fy[v] -= k_pen * d * y[v] / r
+    g = np.empty(2 * m)
+    for q in range(m):
+        g[2 * q] = -fx[live[q]]
+        g[2 * q + 1] = -fy[live[q]]
+    return e, g
+
+
+_SHAPE_KIND = {"circle": 0, "ellipse": 1, "flower": 2}
+
+
+def minimize_energy(st: SimState, ip: dict, wound=None, maxiter: int = 400, rounds: int = 3,
+                    t1: bool = True) -> float:
+    """Minimise the Eq. 1 energy with L-BFGS (no substrate, no activity), alternating with edge
+    refinement and T1s; with ``wound = (shape, R, AR, eps)`` the wound vertices are held on the
+    target curve (stiff radial penalty, then exact projection; A36).
+
+    Returns the final largest force (nN) on the vertices that are free to move."""
+    from scipy.optimize import minimize
+
+    k_pen = 1e4
+    fmax = np.inf
+    for rnd in range(rounds):
+        topology.refine(st, ip["L_max"], ip["L_min"], ip["L_star"])
+        if t1 and wound is None:
+            topology.t1_step(st, ip["L_star"], st.mode, ip["K"], ip["A0"], ip["Gamma"], ip["gamma"], 0.0,
+                             L_new_min=ip["L_min"])
+        live = np.flatnonzero(st.alive[:st.n_vert])
+        if wound is not None:
+            _project(st, wound)
+            bs = topology.boundary(st)
+            wv = np.flatnonzero(bs[1][:st.n_vert] == 1)
+            kind, R, AR, eps = _SHAPE_KIND[wound[0]], wound[1], wound[2], wound[3]
+        else:
+            wv = np.zeros(0, np.int64)
+            kind, R, AR, eps = 0, 0.0, 1.0, 0.0
+        z0 = np.empty(2 * live.size)
+        z0[0::2] = st.x[live]
+        z0[1::2] = st.y[live]
+        args = (st.cells, st.cell_n, live, ip["K"], ip["A0"], ip["Gamma"], ip["gamma"], wv, kind,
+                R, AR, eps, k_pen, st.x, st.y)
+        res = minimize(_energy_grad, z0, args=args, jac=True, method="L-BFGS-B",
+                       options=dict(maxiter=maxiter, gtol=1e-4, maxcor=20))
+        _energy_grad(res.x, *args)  # leaves the optimum in st.x, st.y
+        if not _mesh_ok(st):
+            # a long quasi-Newton step folded a cell: undo it and take capped gradient steps
+            st.x[live] = z0[0::2]
+            st.y[live] = z0[1::2]
+            relax(st, ip, 100, 0.01, t1=False,
+                  constrain=(lambda s_, fx, fy: _constrain_free(s_, wound)) if wound else None)
+            _energy_grad(np.column_stack([st.x[live], st.y[live]]).ravel(), *args)
+            g = _energy_grad(np.column_stack([st.x[live], st.y[live]]).ravel(), *args)[1].reshape(-1, 2)
+        else:
+            g = res.jac.reshape(-1, 2)
+        free = np.ones(live.size, bool)
+        if wv.size:
+            free[np.searchsorted(live, wv)] = False
+        fmax = float(np.max(np.hypot(g[free, 0], g[free, 1]))) if free.any() else 0.0
+    if wound is not None:
+        _project(st, wound)
+    return fmax
+
+
+def _mesh_ok(st) -> bool:
+    try:
+        check_mesh(st.cells, st.cell_n, st.x, st.y, st.alive[:st.capacity])
+    except MeshError:
+        return False
+    return True
+
+
+def _constrain_free(st, wound):
+    _project(st, wound)
+    bs = topology.boundary(st)
+    free = st.alive[:st.n_vert].copy()
+    free[bs[1][:st.n_vert] == 1] = False
+    return free
+
+
+def _project(st, wound):
+    shape, R, AR, eps = wound
+    bs = topology.boundary(st)
+    wv = np.flatnonzero(bs[1][:st.n_vert] == 1)
+    phi = np.arctan2(st.y[wv], st.x[wv])
+    r = wound_radius_at(phi, shape, R, AR, eps)
+    st.x[wv] = r * np.cos(phi)
+    st.y[wv] = r * np.sin(phi)
+
+
+def _remove_cells(st: SimState, keep: np.ndarray) -> SimState:
+    """A new state with only the cells in ``keep`` (bool mask), vertices renumbered."""
+    polys = [list(st.cells[i, :st.cell_n[i]]) for i in np.flatnonzero(keep)]
+    used = np.unique(np.concatenate([np.asarray(p) for p in polys]))
+    remap = -np.ones(st.capacity, np.int64)
+    remap[used] = np.arange(used.size)
+    new = SimState.from_polygons(st.x[used], st.y[used], [list(remap[p]) for p in polys],
+                                 cmax=st.cells.shape[1])
+    new.theta = st.theta[keep].copy()
+    return new
+
+
+def make_wounded_tissue(params, rng: np.random.Generator, ip=None) -> tuple[SimState, dict]:
+    """Build the relaxed, wounded tissue of Section 3.12 (no substrate yet).
+
+    Returns the state and a dict of diagnostics (cells removed, relaxation residual)."""
+    p = params
+    ip = ip or p.internal()
+    shape = p.shape if not (p.shape == "ellipse" and p.AR == 1.0) else "circle"
+    R, AR, eps = p.R, p.AR, p.flower_eps
+    cx_, cy_ = wound_curve(shape, R, AR, eps)
+    per = float(np.sum(np.hypot(np.diff(np.r_[cx_, cx_[0]]), np.diff(np.r_[cy_, cy_[0]]))))
+    area_w = math.pi * R * R
+    n_w = math.ceil(area_w / p.A0) + math.ceil(per / math.sqrt(p.A0)) + 3
+    n_total = p.N + n_w + max(6, int(0.04 * p.N))
+    x, y, loops = voronoi_tissue(n_total, p.A0, p.n_lloyd, rng)
+    st = SimState.from_polygons(x, y, loops)
+    st.theta = 2 * np.pi * rng.random(st.n_cells)
+    st.mode[:] = BULK
+    # 2. refine, minimise (capped gradient steps), active relaxation (dt of the run; T1s on)
+    relax(st, ip, 150, 0.01, t1=True)
+    n_active = int(round(ip["relax_time"] / ip["dt"]))
+    if n_active > 0:
+        relax(st, ip, n_active, ip["dt"], mu_v0=ip["mu"] * ip["v0"], D_r=ip["D_r"], rng=rng, t1=True)
+    # 3. wound: remove cells with a vertex inside the curve, keep the N nearest the centre
+    A, _, ccx, ccy = cell_geometry(st.cells, st.cell_n, st.x, st.y)
+    inside_v = np.zeros(st.capacity, bool)
+    n = st.n_vert
+    inside_v[:n] = _inside_curve(st.x[:n], st.y[:n], shape, R, AR, eps) & st.alive[:n]
+    in_wound = np.array([inside_v[st.cells[i, :st.cell_n[i]]].any() for i in range(st.n_cells)])
+    in_wound |= _inside_curve(ccx, ccy, shape, R, AR, eps)
+    n_removed_wound = int(in_wound.sum())
+    cand = np.flatnonzero(~in_wound)
+    if cand.size < p.N:
+        raise TissueError(f"only {cand.size} cells outside the wound, fewer than N={p.N}")
+    order = cand[np.argsort(np.hypot(ccx[cand], ccy[cand]), kind="stable")]
+    keep = np.zeros(st.n_cells, bool)
+    keep[order[:p.N]] = True
+    # avoid outer cells that touch the rest only at a vertex ("bowties"): swap them outward
+    nxt = p.N
+    for _ in range(200):
+        trial = _remove_cells(st, keep)
+        bs = topology.boundary(trial)
+        if bs[6] == 0 and int(np.sum(bs[4] == 1)) == 1 and int(np.sum(bs[4] == 2)) == 1:
+            break
+        if nxt >= order.size:
+            raise TissueError("could not choose a simply connected set of cells around the wound")
+        # drop the farthest kept cell, take the next candidate
+        kept = np.flatnonzero(keep)
+        far = kept[np.argmax(np.hypot(ccx[kept], ccy[kept]))]
+        keep[far] = False
+        keep[order[nxt]] = True
+        nxt += 1
+    else:
+        raise TissueError("could not choose a simply connected set of cells around the wound")
+    st = trial
+    # project the hole's vertices onto the curve, then minimise with them sliding along it (A36)
+    wound = (shape, R, AR, eps)
+    _project(st, wound)
+    topology.refine(st, ip["L_max"], ip["L_min"], ip["L_star"])
+    resid = relax(st, ip, 300, 0.01, t1=False, constrain=lambda s_, fx, fy: _constrain_free(s_, wound))
+    st.compact()
+    try:
+        check_mesh(st.cells, st.cell_n, st.x, st.y, st.alive[:st.capacity], "after wounding")
+    except MeshError as e:
+        raise TissueError(str(e)) from None
+    diag = dict(n_initial_cells=n_total, n_removed_wound=n_removed_wound,
+                relax_residual_force=resid)
+    return st, diag
+
+
+def hexagonal_patch(nx: int, ny: int, A0: float = 100.0, jitter: float = 0.0, rng=None,
+                    hole: tuple | None = None) -> SimState:
+    """A patch of nx x ny regular hexagons of area A0 (pointy-top, offset rows), optionally
+    jittered (um) and with the cells whose centres fall in ``hole = (cx, cy, r)`` removed.
+    Used by tests and the Surface Evolver oracle."""
+    s = math.sqrt(2 * A0 / (3 * math.sqrt(3)))
+    w = math.sqrt(3) * s
+    key = {}
+    xs, ys, loops = [], [], []
+
+    def vert(px, py):
+        k = (round(px, 6), round(py, 6))
+        if k not in key:
+            key[k] = len(xs)
+            xs.append(px)
+            ys.append(py)
+        return key[k]
+
+    for j in range(ny):
+        for i in range(nx):
+            cx = i * w + (w / 2 if j % 2 else 0.0)
+            cy = j * 1.5 * s
+            if hole is not None and math.hypot(cx - hole[0], cy - hole[1]) < hole[2]:
+                continue
+            loops.append([vert(cx + s * math.cos(math.pi / 6 + k * math.pi / 3),
+                               cy + s * math.sin(math.pi / 6 + k * math.pi / 3)) for k in range(6)])
+    x = np.array(xs)
+    y = np.array(ys)
+    if jitter > 0:
+        rng = rng or np.random.default_rng(0)
+        x = x + rng.uniform(-jitter, jitter, x.size)
+        y = y + rng.uniform(-jitter, jitter, y.size)
+    used = sorted({v for lp in loops for v in lp})
+    remap = {v: q for q, v in enumerate(used)}
+    return SimState.from_polygons(x[used], y[used], [[remap[v] for v in lp] for lp in loops])

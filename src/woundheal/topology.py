@@ -1,0 +1,462 @@
+"""Topology changes: edge subdivision and merging (A08) and T1 transitions (Section 3.11, A25).
+
+All operations act in place on the flat arrays of :class:`woundheal.state.SimState` and keep the
+vertex -> cell table ``vc, vcn`` current. Callers reserve capacity first
+(:meth:`SimState.ensure_capacity`).
+
+T1 convention: the short edge u -> v belongs to cell i (CCW, so i lies to the left of
+e = (v - u)/|v - u|); j holds v -> u (absent for a boundary edge); k is u's third cell and l is
+v's. The flip removes v from i and u from j, inserts v before u in k and u before v in l, and
+places u, v at m +- (L/2) rot90(e) (same length, perpendicular, centred on the old midpoint).
+With j absent this is the wound-boundary *removal* (i leaves the edge); with k or l absent it is
+the *insertion* of l (or k) into the boundary (A25).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from .geometry import polygon_is_simple, polygon_signed_area
+from .mesh import MAXVC, find_pos
+
+__all__ = ["subdivide_edges", "merge_vertices", "t1_transitions", "T1_INTERNAL", "T1_WOUND_REMOVAL",
+           "T1_WOUND_INSERTION", "T1_OUTER"]
+
+T1_INTERNAL, T1_WOUND_REMOVAL, T1_WOUND_INSERTION, T1_OUTER = 0, 1, 2, 3
+
+
+@njit(cache=True)
+def _vc_remove(vc, vcn, v, c):
+    n = vcn[v]
+    for t in range(n):
+        if vc[v, t] == c:
+            vc[v, t] = vc[v, n - 1]
+            vc[v, n - 1] = -1
+            vcn[v] = n - 1
+            return
+
+
+@njit(cache=True)
+def _vc_add(vc, vcn, v, c):
+    if vcn[v] < MAXVC:
+        vc[v, vcn[v]] = c
+    vcn[v] += 1
+
+
+@njit(cache=True)
+def _insert_at(cells, cell_n, i, k, w):
+    """Insert vertex w at slot k of cell i (shifting the rest)."""
+    n = cell_n[i]
+    for q in range(n, k, -1):
+        cells[i, q] = cells[i, q - 1]
+    cells[i, k] = w
+    cell_n[i] = n + 1
+
+
+@njit(cache=True)
+def _remove_at(cells, cell_n, i, k):
+    n = cell_n[i]
+    for q in range(k, n - 1):
+        cells[i, q] = cells[i, q + 1]
+    cells[i, n - 1] = -1
+    cell_n[i] = n - 1
+
+
+@njit(cache=True)
+def _other_cell_with_edge(cells, cell_n, vc, vcn, i, u, v):
+    """The cell other than i that holds the directed edge v -> u, or -1."""
+    for t in range(vcn[u]):
+        c = vc[u, t]
+        if c == i:
+            continue
+        n = cell_n[c]
+        k = find_pos(cells, cell_n, c, v)
+        if k >= 0 and cells[c, (k + 1) % n] == u:
+            return c
+    return -1
+
+
+@njit(cache=True)
+def _new_vertex(x, y, alive, vid, bound, node, l0, bond_fx, bond_fy, n_vert, next_vid, px, py):
+    w = n_vert
+    x[w] = px
+    y[w] = py
+    alive[w] = True
+    vid[w] = next_vid
+    bound[w] = 0
+    node[w] = -1
+    l0[w] = 0.0
+    bond_fx[w] = 0.0
+    bond_fy[w] = 0.0
+    return w
+
+
+@njit(cache=True)
+def subdivide_edges(cells, cell_n, vc, vcn, x, y, alive, vid, bound, node, l0, bond_fx, bond_fy,
+                    n_vert, next_vid, L_max, L_seg, edge_flag, max_new):
+    """Split every edge longer than ``L_max`` at its midpoint (new vertex unbound, A23), and
+    every wound edge that forms a whole wound segment on its own and is longer than ``L_seg``
+    (A08: keep an interior vertex on each wound segment). Returns (n_vert, next_vid, n_split)."""
+    nc = cell_n.shape[0]
+    # collect first (u, v) pairs: the loops shift as we insert
+    cu = np.empty(max_new, np.int64)
+    cv = np.empty(max_new, np.int64)
+    ci = np.empty(max_new, np.int64)
+    m = 0
+    for i in range(nc):
+        n = cell_n[i]
+        for k in range(n):
+            if m >= max_new:
+                break
+            u = cells[i, k]
+            v = cells[i, (k + 1) % n]
+            l = math.hypot(x[v] - x[u], y[v] - y[u])
+            fl = edge_flag[i, k]
+            if fl == 0 and u > v:
+                continue  # internal edge: take it once, from the cell where u < v
+            split = l > L_max
+            if not split and fl == 1 and l > L_seg:
+                # a wound edge whose two neighbours along the wound are off this cell's segment
+                if edge_flag[i, (k - 1 + n) % n] != 1 and edge_flag[i, (k + 1) % n] != 1:
+                    split = True
+            if split:
+                cu[m] = u
+                cv[m] = v
+                ci[m] = i
+                m += 1
+    for s in range(m):
+        u = cu[s]
+        v = cv[s]
+        i = ci[s]
+        ki = find_pos(cells, cell_n, i, u)
+        if ki < 0 or cells[i, (ki + 1) % cell_n[i]] != v:
+            continue
+        if cell_n[i] + 1 > cells.shape[1]:
+            continue
+        j = _other_cell_with_edge(cells, cell_n, vc, vcn, i, u, v)
+        if j >= 0 and cell_n[j] + 1 > cells.shape[1]:
+            continue
+        w = _new_vertex(x, y, alive, vid, bound, node, l0, bond_fx, bond_fy, n_vert, next_vid,
+                        0.5 * (x[u] + x[v]), 0.5 * (y[u] + y[v]))
+        n_vert += 1
+        next_vid += 1
+        _insert_at(cells, cell_n, i, ki + 1, w)
+        _vc_add(vc, vcn, w, i)
+        if j >= 0:
+            kj = find_pos(cells, cell_n, j, v)
+            _insert_at(cells, cell_n, j, kj + 1, w)
+            _vc_add(vc, vcn, w, j)
+    return n_vert, next_vid, m
+
+
+@njit(cache=True)
+def _edge_exists(cells, cell_n, vc, vcn, u, v):
+    for t in range(vcn[u]):
+        c = vc[u, t]
+        n = cell_n[c]
+        k = find_pos(cells, cell_n, c, u)
+        if cells[c, (k + 1) % n] == v or cells[c, (k - 1 + n) % n] == v:
+            return True
+    return False
+
+
+@njit(cache=True)
+def merge_vertices(cells, cell_n, vc, vcn, x, y, alive, bound, node, n_vert, L_min, L_star,
+                   L_seg, v_flag):
+    """Delete 2-valent vertices next to an edge shorter than ``L_min``, or that sit inside a
+    junction shorter than ``L_star`` (so that a short junction is a single edge for the T1 test).
+    The sole interior vertex of a wound segment longer than ``L_seg`` is kept (A08). A deleted
+    vertex loses its bond (A23). Returns the number merged."""
+    merged = 0
+    for w in range(n_vert):
+        if not alive[w] or vcn[w] == 0 or vcn[w] > 2:
+            continue
+        if vcn[w] + (v_flag[w] > 0) != 2:
+            continue
+        i = vc[w, 0]
+        n = cell_n[i]
+        k = find_pos(cells, cell_n, i, w)
+        u = cells[i, (k - 1 + n) % n]
+        v = cells[i, (k + 1) % n]
+        l1 = math.hypot(x[w] - x[u], y[w] - y[u])
+        l2 = math.hypot(x[v] - x[w], y[v] - y[w])
+        du = vcn[u] + (v_flag[u] > 0)
+        dv = vcn[v] + (v_flag[v] > 0)
+        ends_are_junctions = du >= 3 and dv >= 3
+        short_junction = ends_are_junctions and (l1 + l2) < L_star
+        if not (min(l1, l2) < L_min or short_junction):
+            continue
+        if v_flag[w] == 1 and ends_are_junctions and (l1 + l2) > L_seg:
+            continue
+        ok = True
+        for t in range(vcn[w]):
+            if cell_n[vc[w, t]] <= 3:
+                ok = False
+        if not ok or _edge_exists(cells, cell_n, vc, vcn, u, v):
+            continue
+        for t in range(vcn[w]):
+            c = vc[w, t]
+            kc = find_pos(cells, cell_n, c, w)
+            _remove_at(cells, cell_n, c, kc)
+        vcn[w] = 0
+        for t in range(MAXVC):
+            vc[w, t] = -1
+        alive[w] = False
+        bound[w] = 0
+        node[w] = -1
+        merged += 1
+    return merged
+
+
+@njit(cache=True)
+def _cells_energy(cells, cell_n, vc, vcn, x, y, ids, n_ids, mode, K, A0, Gamma, gamma, gamma_ps):
+    """Eq. 1 energy of the listed cells plus gamma_ps times their boundary length if PS."""
+    e = 0.0
+    for q in range(n_ids):
+        i = ids[q]
+        if i < 0:
+            continue
+        n = cell_n[i]
+        a2 = 0.0
+        per = 0.0
+        bl = 0.0
+        for k in range(n):
+            u = cells[i, k]
+            v = cells[i, (k + 1) % n]
+            a2 += x[u] * y[v] - x[v] * y[u]
+            l = math.hypot(x[v] - x[u], y[v] - y[u])
+            per += l
+            if mode[i] == 2 and _other_cell_with_edge(cells, cell_n, vc, vcn, i, u, v) < 0:
+                bl += l
+        e += K * (0.5 * a2 - A0) ** 2 + Gamma * per * per + gamma * per + gamma_ps * bl
+    return e
+
+
+@njit(cache=True)
+def _cell_ok(cells, cell_n, x, y, i):
+    n = cell_n[i]
+    px = np.empty(n)
+    py = np.empty(n)
+    for k in range(n):
+        px[k] = x[cells[i, k]]
+        py[k] = y[cells[i, k]]
+    return polygon_signed_area(px, py) > 0.0 and polygon_is_simple(px, py)
+
+
+@njit(cache=True)
+def t1_transitions(cells, cell_n, vc, vcn, x, y, alive, bound, node, n_vert, L_star, v_flag,
+                   edge_flag, mode, K, A0, Gamma, gamma, gamma_ps, ev_u, ev_v, ev_kind, ev_cells,
+                   force_accept=False, L_new_min=0.0, L_force=0.0):
+    """Test every junction (edge between vertices of valence >= 3) shorter than ``L_star``; flip
+    it and keep the flip only if the energy of the cells involved (Eq. 1 plus purse-string) falls
+    (A25). A cell takes part in at most one flip per call. The two vertices of an accepted flip
+    lose their bonds (A23). Events are written to ``ev_*`` (capacity = len(ev_u)).
+    ``force_accept`` keeps every geometrically valid flip (for tests). A junction shorter than
+    ``L_force`` is flipped whatever the energy: left alone it would shrink through zero length
+    and fold its cells. Returns the number of accepted flips."""
+    nc = cell_n.shape[0]
+    touched = np.zeros(nc, np.bool_)
+    n_ev = 0
+    cmax = cells.shape[1]
+    ids = np.empty(4, np.int64)
+    # candidates first (loops change as we flip)
+    cap = 0
+    for i in range(nc):
+        cap += cell_n[i]
+    cand_u = np.empty(cap, np.int64)
+    cand_v = np.empty(cap, np.int64)
+    cand_i = np.empty(cap, np.int64)
+    nc_ = 0
+    for i in range(nc):
+        n = cell_n[i]
+        for k in range(n):
+            u = cells[i, k]
+            v = cells[i, (k + 1) % n]
+            if edge_flag[i, k] == 0 and u > v:
+                continue
+            if math.hypot(x[v] - x[u], y[v] - y[u]) >= L_star:
+                continue
+            cand_u[nc_] = u
+            cand_v[nc_] = v
+            cand_i[nc_] = i
+            nc_ += 1
+    bx = np.empty(2)
+    by = np.empty(2)
+    for s in range(nc_):
+        if n_ev >= ev_u.shape[0]:
+            break
+        u = cand_u[s]
+        v = cand_v[s]
+        i = cand_i[s]
+        ki = find_pos(cells, cell_n, i, u)
+        if ki < 0 or cells[i, (ki + 1) % cell_n[i]] != v:
+            continue
+        # valence from the boundary flags of this step; vertices of cells flipped earlier in
+        # this call are excluded through `touched`
+        if vcn[u] + (v_flag[u] > 0) != 3 or vcn[v] + (v_flag[v] > 0) != 3:
+            continue
+        j = _other_cell_with_edge(cells, cell_n, vc, vcn, i, u, v)
+        k = -1
+        for t in range(vcn[u]):
+            c = vc[u, t]
+            if c != i and c != j:
+                k = c
+        l = -1
+        for t in range(vcn[v]):
+            c = vc[v, t]
+            if c != i and c != j:
+                l = c
+        n_missing = (j < 0) + (k < 0) + (l < 0)
+        if n_missing > 1 or (k >= 0 and k == l):
+            continue
+        if touched[i] or (j >= 0 and touched[j]) or (k >= 0 and touched[k]) or (l >= 0 and touched[l]):
+            continue
+        if cell_n[i] <= 3 or (j >= 0 and cell_n[j] <= 3):
+            continue
+        if (k >= 0 and cell_n[k] + 1 > cmax) or (l >= 0 and cell_n[l] + 1 > cmax):
+            continue
+        ids[0] = i
+        ids[1] = j
+        ids[2] = k
+        ids[3] = l
+        e_before = _cells_energy(cells, cell_n, vc, vcn, x, y, ids, 4, mode, K, A0, Gamma, gamma, gamma_ps)
+        # back up the rows we touch
+        rows = np.full((4, cmax), -1, np.int64)
+        rown = np.zeros(4, np.int64)
+        for q in range(4):
+            c = ids[q]
+            if c >= 0:
+                rows[q, :] = cells[c, :]
+                rown[q] = cell_n[c]
+        bx[0] = x[u]
+        by[0] = y[u]
+        bx[1] = x[v]
+        by[1] = y[v]
+        # flip
+        ex = x[v] - x[u]
+        ey = y[v] - y[u]
+        L0 = math.hypot(ex, ey)
+        if L0 == 0.0:
+            continue
+        ex /= L0
+        ey /= L0
+        # the new junction has the old length (Methods) but no less than L_new_min: a flip of a
+        # near-zero edge would otherwise leave two almost coincident vertices
+        L = max(L0, L_new_min)
+        mx = 0.5 * (x[u] + x[v])
+        my = 0.5 * (y[u] + y[v])
+        _remove_at(cells, cell_n, i, find_pos(cells, cell_n, i, v))
+        if j >= 0:
+            _remove_at(cells, cell_n, j, find_pos(cells, cell_n, j, u))
+        if k >= 0:
+            _insert_at(cells, cell_n, k, find_pos(cells, cell_n, k, u), v)
+        if l >= 0:
+            _insert_at(cells, cell_n, l, find_pos(cells, cell_n, l, v), u)
+        x[u] = mx - 0.5 * L * ey
+        y[u] = my + 0.5 * L * ex
+        x[v] = mx + 0.5 * L * ey
+        y[v] = my - 0.5 * L * ex
+        if j >= 0:
+            _vc_remove(vc, vcn, u, j)
+        if l >= 0:
+            _vc_add(vc, vcn, u, l)
+        _vc_remove(vc, vcn, v, i)
+        if k >= 0:
+            _vc_add(vc, vcn, v, k)
+        ok = True
+        for q in range(4):
+            c = ids[q]
+            if c >= 0 and not _cell_ok(cells, cell_n, x, y, c):
+                ok = False
+        e_after = 1e300
+        if ok:
+            e_after = _cells_energy(cells, cell_n, vc, vcn, x, y, ids, 4, mode, K, A0, Gamma, gamma, gamma_ps)
+        if ok and (e_after < e_before or force_accept or L0 < L_force):
+            bound[u] = 0
+            node[u] = -1
+            bound[v] = 0
+            node[v] = -1
+            for q in range(4):
+                if ids[q] >= 0:
+                    touched[ids[q]] = True
+            if j < 0:
+                kind = T1_WOUND_REMOVAL if v_flag[u] == 1 or v_flag[v] == 1 else T1_OUTER
+            elif k < 0 or l < 0:
+                kind = T1_WOUND_INSERTION if v_flag[u] == 1 or v_flag[v] == 1 else T1_OUTER
+            else:
+                kind = T1_INTERNAL
+            ev_u[n_ev] = u
+            ev_v[n_ev] = v
+            ev_kind[n_ev] = kind
+            for q in range(4):
+                ev_cells[n_ev, q] = ids[q]
+            n_ev += 1
+        else:
+            # revert
+            for q in range(4):
+                c = ids[q]
+                if c >= 0:
+                    cells[c, :] = rows[q, :]
+                    cell_n[c] = rown[q]
+            x[u] = bx[0]
+            y[u] = by[0]
+            x[v] = bx[1]
+            y[v] = by[1]
+            if l >= 0:
+                _vc_remove(vc, vcn, u, l)
+            if j >= 0:
+                _vc_add(vc, vcn, u, j)
+            if k >= 0:
+                _vc_remove(vc, vcn, v, k)
+            _vc_add(vc, vcn, v, i)
+    return n_ev
+
+
+def boundary(st, min_loop_area=1.0):
+    """Boundary structure of the current mesh (see :func:`woundheal.mesh.boundary_structure`)."""
+    from .mesh import boundary_structure
+
+    return boundary_structure(st.cells, st.cell_n, st.vc, st.vcn, st.x, st.y, st.n_vert,
+                              min_loop_area)
+
+
+def refine(st, L_max, L_min, L_star, bs=None):
+    """Edge refinement (step 2 of Section 3.13): subdivide, then merge. Returns (n_split, n_merged)."""
+    if bs is None:
+        bs = boundary(st)
+    edge_flag, v_flag = bs[0], bs[1]
+    L_seg = 2.0 * L_min
+    n_edges = int(st.cell_n.sum())
+    st.ensure_capacity(n_edges, max_cell_growth=0)
+    # the widest loop may grow by one vertex per edge split in it; make room generously
+    st.ensure_capacity(0, max_cell_growth=8)
+    st.n_vert, st.next_vid, n_split = subdivide_edges(
+        st.cells, st.cell_n, st.vc, st.vcn, st.x, st.y, st.alive, st.vid, st.bound, st.node, st.l0,
+        st.bond_fx, st.bond_fy, st.n_vert, st.next_vid, L_max, L_seg, edge_flag, n_edges)
+    if n_split:
+        bs = boundary(st)
+    n_merged = merge_vertices(st.cells, st.cell_n, st.vc, st.vcn, st.x, st.y, st.alive, st.bound,
+                              st.node, st.n_vert, L_min, L_star, L_seg, bs[1])
+    if st.n_vert > 1.5 * max(1, int(st.alive[:st.n_vert].sum())) + 64:
+        st.compact()
+    return n_split, n_merged
+
+
+def t1_step(st, L_star, mode, K, A0, Gamma, gamma, gamma_ps, bs=None, max_events=64,
+            force_accept=False, L_new_min=0.0, L_force=None):
+    """T1 transitions (step 3 of Section 3.13). Returns (u, v, kind, cells) arrays of accepted
+    events (vertex slots, converted to persistent ids by the caller)."""
+    if bs is None:
+        bs = boundary(st)
+    st.ensure_capacity(0, max_cell_growth=2)
+    ev_u = np.empty(max_events, np.int64)
+    ev_v = np.empty(max_events, np.int64)
+    ev_k = np.empty(max_events, np.int64)
+    ev_c = np.empty((max_events, 4), np.int64)
+    n = t1_transitions(st.cells, st.cell_n, st.vc, st.vcn, st.x, st.y, st.alive, st.bound,
+                       st.node, st.n_vert, L_star, bs[1], bs[0], mode, K, A0, Gamma, gamma,
+                       gamma_ps, ev_u, ev_v, ev_k, ev_c, force_accept, L_new_min,
+                       0.1 * L_new_min if L_force is None else L_force)
+    return ev_u[:n], ev_v[:n], ev_k[:n], ev_c[:n]

@@ -1,0 +1,299 @@
+"""Trajectory recording and netCDF I/O (layout: ``docs/trajectory-format.md``).
+
+The :class:`Recorder` copies what a frame needs out of the simulation state; ``to_dataset``
+pads the ragged per-frame geometry into arrays; ``write`` saves to a temporary name and renames,
+so a file with the final name is always complete.
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+from pathlib import Path
+
+import numpy as np
+
+from .adhesion import bond_energy
+from .energy import purse_string_energy, tissue_energy
+from .geometry import cell_geometry
+from .motility import PS, purse_string_edges
+from .substrate import spring_energy
+
+__all__ = ["Recorder", "write", "read"]
+
+T1_KIND_NAMES = "0 internal, 1 wound removal, 2 wound insertion, 3 outer boundary"
+
+
+def _strain_energy_fn():
+    try:
+        from .traction import strain_energy
+    except ImportError:  # pragma: no cover - traction module not built yet
+        return None
+    return strain_energy
+
+
+class Recorder:
+    """Collects frames of one run."""
+
+    def __init__(self, sim):
+        p = sim.p
+        self.p = p
+        self.series: dict[str, list] = {k: [] for k in (
+            "time", "step", "wound_area", "wound_perimeter", "wound_centroid_x", "wound_centroid_y",
+            "n_wound_loops", "purse_string_fraction", "n_wound_cells", "n_purse_string_cells",
+            "tissue_energy", "purse_string_energy", "adhesion_energy", "substrate_spring_energy",
+            "substrate_strain_energy", "t1_count", "bound_fraction", "mean_shape_index",
+            "sd_shape_index", "max_step_displacement")}
+        self.geom: list[dict] = []
+        self.sub_t: list[float] = []
+        self.sub_u: list[tuple] = []
+        self.n_frames = 0
+        self._se = _strain_energy_fn() if p.strain_energy_every > 0 else None
+
+    def record(self, sim) -> None:
+        st, p, ip, bs = sim.st, sim.p, sim.ip, sim.bs
+        s = self.series
+        n = st.n_vert
+        alive = st.alive[:n]
+        edge_flag, v_flag, loop_v, loop_id, loop_kind, loop_area = bs[:6]
+        wound_loops = np.flatnonzero(loop_kind == 1)
+        area = float(-loop_area[wound_loops].sum())
+        per = 0.0
+        cxw = cyw = 0.0
+        a_sum = 0.0
+        wl_v, wl_id = [], []
+        for new_id, L in enumerate(wound_loops):
+            vv = loop_v[loop_id == L]
+            px, py = st.x[vv], st.y[vv]
+            per += float(np.sum(np.hypot(np.roll(px, -1) - px, np.roll(py, -1) - py)))
+            cr = px * np.roll(py, -1) - np.roll(px, -1) * py
+            a2 = cr.sum()
+            if a2 != 0:
+                cxw += float(((px + np.roll(px, -1)) * cr).sum() / 3.0)
+                cyw += float(((py + np.roll(py, -1)) * cr).sum() / 3.0)
+                a_sum += a2
+            wl_v.append(vv)
+            wl_id.append(np.full(vv.size, new_id))
+        if a_sum != 0:
+            cxw /= a_sum
+            cyw /= a_sum
+        else:
+            cxw = cyw = math.nan
+        if sim.seg is not None:
+            wlen = sim.seg[3]
+        else:
+            from .motility import wound_segments
+
+            wlen = wound_segments(st.cells, st.cell_n, edge_flag, st.x, st.y)[3]
+        on_w = wlen > 0
+        ps = st.mode == PS
+        tot_w = float(wlen.sum())
+        s["time"].append(st.t * 60.0)
+        s["step"].append(st.step)
+        s["wound_area"].append(area)
+        s["wound_perimeter"].append(per)
+        s["wound_centroid_x"].append(cxw)
+        s["wound_centroid_y"].append(cyw)
+        s["n_wound_loops"].append(int(wound_loops.size))
+        s["purse_string_fraction"].append(float(wlen[ps].sum()) / tot_w if tot_w > 0 else 0.0)
+        s["n_wound_cells"].append(int(on_w.sum()))
+        s["n_purse_string_cells"].append(int((ps & on_w).sum()))
+        s["tissue_energy"].append(tissue_energy(st.cells, st.cell_n, st.x, st.y, ip["K"], ip["A0"],
+                                                ip["Gamma"], ip["P0"]))
+        pu, pv, nps = purse_string_edges(st.cells, st.cell_n, edge_flag, st.mode)
+        s["purse_string_energy"].append(purse_string_energy(pu, pv, nps, st.x, st.y, ip["gamma_ps"]))
+        s["adhesion_energy"].append(
+            bond_energy(st.alive, n, st.x, st.y, st.rx, st.ry, st.bound, st.node, st.l0, ip["k_f"])
+            if p.integrator == "explicit" else 0.0)
+        s["substrate_spring_energy"].append(
+            spring_energy(st.rx, st.ry, st.spring_a, st.spring_b, ip["k_s"], ip["a"]))
+        se = math.nan
+        if self._se is not None and self.n_frames % p.strain_energy_every == 0 and p.substrate != "rigid":
+            se = float(self._se(st.rx - st.r0x, st.ry - st.r0y, st.lattice, ip["E_s"], ip["nu"],
+                                ip["h_s"], p.grid_spacing))
+        elif p.substrate == "rigid":
+            se = 0.0
+        s["substrate_strain_energy"].append(se)
+        s["t1_count"].append(st.t1_total)
+        s["bound_fraction"].append(float(st.bound[:n][alive].mean()) if alive.any() else 0.0)
+        A, P, _, _ = cell_geometry(st.cells, st.cell_n, st.x, st.y)
+        q = P / np.sqrt(np.maximum(A, 1e-12))
+        s["mean_shape_index"].append(float(q.mean()))
+        s["sd_shape_index"].append(float(q.std()))
+        s["max_step_displacement"].append(float(sim.max_disp))
+        if p.output_geometry:
+            live = np.flatnonzero(alive)
+            remap = np.full(st.capacity, -1, np.int64)
+            remap[live] = np.arange(live.size)
+            cells = st.cells[:, :int(st.cell_n.max())]
+            cl = np.where(cells >= 0, remap[np.maximum(cells, 0)], -1)
+            wv = np.concatenate(wl_v) if wl_v else np.zeros(0, np.int64)
+            self.geom.append(dict(
+                vid=st.vid[live].copy(), x=st.x[live].copy(), y=st.y[live].copy(),
+                bound=st.bound[live].copy(), node=st.node[live].copy(),
+                bfx=np.where(st.bound[live] == 1, st.bond_fx[live], 0.0),
+                bfy=np.where(st.bound[live] == 1, st.bond_fy[live], 0.0),
+                cells=cl.astype(np.int32), mode=st.mode.copy(), theta=st.theta.copy(),
+                wv=remap[wv].astype(np.int32),
+                wid=(np.concatenate(wl_id) if wl_id else np.zeros(0, np.int64)).astype(np.int32)))
+        if p.output_substrate and self.n_frames % p.substrate_every == 0:
+            self.sub_t.append(st.t * 60.0)
+            self.sub_u.append(((st.rx - st.r0x).astype(np.float32), (st.ry - st.r0y).astype(np.float32)))
+        self.n_frames += 1
+
+    # ------------------------------------------------------------------ dataset
+    def to_dataset(self, sim, wall_time=math.nan):
+        import xarray as xr
+
+        from . import __version__
+
+        p, st = sim.p, sim.st
+        s = self.series
+        units = dict(time="min", step="1", wound_area="um^2", wound_perimeter="um",
+                     wound_centroid_x="um", wound_centroid_y="um", n_wound_loops="1",
+                     purse_string_fraction="1", n_wound_cells="1", n_purse_string_cells="1",
+                     tissue_energy="nN um", purse_string_energy="nN um", adhesion_energy="nN um",
+                     substrate_spring_energy="nN um", substrate_strain_energy="nN um",
+                     t1_count="1", bound_fraction="1", mean_shape_index="1", sd_shape_index="1",
+                     max_step_displacement="um")
+        long = dict(
+            wound_area="total area of the wound loops", wound_perimeter="total wound perimeter",
+            wound_centroid_x="wound area centroid c_w, x", wound_centroid_y="wound area centroid c_w, y",
+            n_wound_loops="number of wound loops", purse_string_fraction="wound perimeter on purse-string cells / total",
+            n_wound_cells="leading-edge cells", n_purse_string_cells="leading-edge cells in purse-string mode",
+            tissue_energy="sum K(A-A0)^2 + Gamma(P-P0)^2 (A40)", purse_string_energy="gamma_ps x PS wound length",
+            adhesion_energy="focal-adhesion spring energy (0 for rigid bonds)",
+            substrate_spring_energy="spring-mesh energy", substrate_strain_energy="SE(t), paper's grid method",
+            t1_count="cumulative accepted T1 transitions", bound_fraction="fraction of vertices bound",
+            mean_shape_index="mean P/sqrt(A)", sd_shape_index="SD of P/sqrt(A)",
+            max_step_displacement="largest vertex displacement in the last step", step="step number",
+            time="time since wounding")
+        data = {}
+        for k, v in s.items():
+            if k == "time":
+                continue
+            arr = np.asarray(v)
+            data[k] = ("time", arr, {"units": units[k], "long_name": long.get(k, k)})
+        coords = {"time": ("time", np.asarray(s["time"], float), {"units": "min", "long_name": "time since wounding"})}
+        if p.output_geometry and self.geom:
+            nf = len(self.geom)
+            nvmax = max(g["x"].size for g in self.geom)
+            csmax = max(g["cells"].shape[1] for g in self.geom)
+            wmax = max(1, max(g["wv"].size for g in self.geom))
+            nc = st.n_cells
+            vid = np.full((nf, nvmax), -1, np.int64)
+            vx = np.full((nf, nvmax), np.nan)
+            vy = np.full((nf, nvmax), np.nan)
+            vb = np.zeros((nf, nvmax), np.int8)
+            vn = np.full((nf, nvmax), -1, np.int32)
+            bfx = np.zeros((nf, nvmax))
+            bfy = np.zeros((nf, nvmax))
+            cv = np.full((nf, nc, csmax), -1, np.int32)
+            cm = np.zeros((nf, nc), np.int8)
+            ct = np.zeros((nf, nc))
+            wv = np.full((nf, wmax), -1, np.int32)
+            wid = np.full((nf, wmax), -1, np.int32)
+            nv = np.zeros(nf, np.int32)
+            for f, g in enumerate(self.geom):
+                m = g["x"].size
+                nv[f] = m
+                vid[f, :m] = g["vid"]
+                vx[f, :m] = g["x"]
+                vy[f, :m] = g["y"]
+                vb[f, :m] = g["bound"]
+                vn[f, :m] = g["node"]
+                bfx[f, :m] = g["bfx"]
+                bfy[f, :m] = g["bfy"]
+                cv[f, :, :g["cells"].shape[1]] = g["cells"]
+                cm[f] = g["mode"]
+                ct[f] = g["theta"]
+                wv[f, :g["wv"].size] = g["wv"]
+                wid[f, :g["wid"].size] = g["wid"]
+            T, V = ("time", "vertex")
+            data.update(
+                n_vertices=(("time",), nv, {"units": "1", "long_name": "live vertices in the frame"}),
+                vertex_id=((T, V), vid, {"units": "index", "long_name": "persistent vertex id, -1 padding"}),
+                vertex_x=((T, V), vx, {"units": "um", "long_name": "vertex x"}),
+                vertex_y=((T, V), vy, {"units": "um", "long_name": "vertex y"}),
+                vertex_bound=((T, V), vb, {"units": "1", "long_name": "1 if bound to the substrate"}),
+                vertex_node=((T, V), vn, {"units": "index", "long_name": "bound node, -1 if unbound"}),
+                vertex_bond_fx=((T, V), bfx, {"units": "nN", "long_name": "bond force on the node (cell on substrate), x"}),
+                vertex_bond_fy=((T, V), bfy, {"units": "nN", "long_name": "bond force on the node (cell on substrate), y"}),
+                cell_vertices=((T, "cell", "cell_slot"), cv, {"units": "index", "long_name": "CCW vertex loop, -1 padding"}),
+                cell_mode=((T, "cell"), cm, {"units": "1", "long_name": "0 bulk, 1 crawling, 2 purse-string"}),
+                cell_polarity=((T, "cell"), ct, {"units": "rad", "long_name": "polarity angle"}),
+                wound_loop_vertex=((T, "wound_slot"), wv, {"units": "index", "long_name": "wound loop vertices in order (CW), -1 padding"}),
+                wound_loop_id=((T, "wound_slot"), wid, {"units": "index", "long_name": "wound loop of each entry, -1 padding"}),
+            )
+        lat = st.lattice
+        data.update(
+            node_x0=("node", st.r0x, {"units": "um", "long_name": "reference node x"}),
+            node_y0=("node", st.r0y, {"units": "um", "long_name": "reference node y"}),
+            node_fixed=("node", st.node_fixed.astype(np.int8), {"units": "1", "long_name": "fixed outer ring"}),
+            node_lattice_i=("node", (np.arange(lat.n_nodes) % lat.nx).astype(np.int32), {"units": "index", "long_name": "lattice column"}),
+            node_lattice_j=("node", (np.arange(lat.n_nodes) // lat.nx).astype(np.int32), {"units": "index", "long_name": "lattice row"}),
+            spring_a=("spring", st.spring_a.astype(np.int32), {"units": "index", "long_name": "spring end a"}),
+            spring_b=("spring", st.spring_b.astype(np.int32), {"units": "index", "long_name": "spring end b"}),
+        )
+        if self.sub_t:
+            coords["substrate_time"] = ("substrate_time", np.asarray(self.sub_t), {"units": "min", "long_name": "times of stored displacements"})
+            data["node_ux"] = (("substrate_time", "node"), np.stack([u[0] for u in self.sub_u]), {"units": "um", "long_name": "node displacement x"})
+            data["node_uy"] = (("substrate_time", "node"), np.stack([u[1] for u in self.sub_u]), {"units": "um", "long_name": "node displacement y"})
+        ev = sim.t1_events
+        data.update(
+            t1_time=("t1_event", np.array([e[0] for e in ev], float), {"units": "min", "long_name": "time of the T1"}),
+            t1_kind=("t1_event", np.array([e[1] for e in ev], np.int8), {"units": "1", "long_name": T1_KIND_NAMES}),
+            t1_vertex_a=("t1_event", np.array([e[2] for e in ev], np.int64), {"units": "index", "long_name": "persistent id of the first vertex"}),
+            t1_vertex_b=("t1_event", np.array([e[3] for e in ev], np.int64), {"units": "index", "long_name": "persistent id of the second vertex"}),
+            t1_cells=(("t1_event", "four"), np.array([e[4] for e in ev], np.int32).reshape(-1, 4), {"units": "index", "long_name": "cells i, j, k, l; -1 absent"}),
+            closure_time=((), float(sim.closure_time), {"units": "min", "long_name": f"first time A <= {p.closure_fraction} A(0); NaN if censored"}),
+            closure_time_5pct=((), float(sim.closure_time_5pct), {"units": "min", "long_name": "first time A <= 0.05 A(0)"}),
+            initial_wound_area=((), float(sim.initial_wound_area), {"units": "um^2", "long_name": "A(0)"}),
+        )
+        attrs = dict(
+            params=p.to_json(), seed=int(sim.seed), woundheal_version=__version__,
+            closed=int(sim.closed), censored=int(not sim.closed), stop_reason=sim.stop_reason,
+            n_steps=int(st.step), wall_time_s=float(wall_time), tissue_time_s=float(sim.tissue_time),
+            lattice_spacing=float(lat.a), lattice_nx=int(lat.nx), lattice_ny=int(lat.ny),
+            lattice_x_min=float(lat.x_min), lattice_y_min=float(lat.y_min),
+            n_cells=int(st.n_cells),
+            conventions="see docs/trajectory-format.md; traction and bond forces are cell-on-substrate",
+        )
+        for k, v in p.to_dict().items():
+            attrs[f"param_{k}"] = int(v) if isinstance(v, bool) else v
+        for k, v in sim.tissue_diag.items():
+            attrs[f"tissue_{k}"] = float(v)
+        return xr.Dataset(data, coords=coords, attrs=attrs)
+
+
+def write(ds, path) -> Path:
+    """Write ``ds`` to ``path`` atomically (temporary name in the same folder, then rename)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f"{path.name}.tmp-{os.getpid()}")
+    enc = {}
+    for k, v in ds.data_vars.items():
+        if v.ndim >= 2:
+            enc[k] = {"zlib": True, "complevel": 4}
+    try:
+        ds.to_netcdf(tmp, engine="netcdf4", encoding=enc)
+        os.replace(tmp, path)
+    finally:
+        if tmp.exists():
+            tmp.unlink()
+    return path
+
+
+def read(path):
+    """Open a trajectory written by :func:`write` (loaded into memory)."""
+    import xarray as xr
+
+    with xr.open_dataset(path, engine="netcdf4") as ds:
+        return ds.load()
+
+
+def params_of(ds):
+    """The :class:`~woundheal.params.Params` a trajectory was run with."""
+    from .params import Params
+
+    return Params.from_dict(json.loads(ds.attrs["params"]))

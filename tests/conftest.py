@@ -1,0 +1,36 @@
+"""Shared fixtures: small tissues built in code (three cells, a 20-cell patch, a patch with a
+hole), and the path to ../shared (data and anchors)."""
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from woundheal.tissue import hexagonal_patch
+
+REPO = Path(__file__).resolve().parents[1]
+SHARED = Path(os.environ.get("WOUNDHEAL_SHARED", REPO.parent / "shared"))
+
+
+@pytest.fixture
+def three_cells():
+    """Three hexagons meeting at one vertex (a 3-valent junction)."""
+    st = hexagonal_patch(2, 2, jitter=0.3, rng=np.random.default_rng(1))
+    keep = [0, 1, 2]
+    from woundheal.tissue import _remove_cells
+
+    m = np.zeros(st.n_cells, bool)
+    m[keep] = True
+    return _remove_cells(st, m)
+
+
+@pytest.fixture
+def patch20():
+    """A jittered 5 x 4 hexagonal patch."""
+    return hexagonal_patch(5, 4, jitter=0.6, rng=np.random.default_rng(2))
+
+
+@pytest.fixture
+def holed_patch():
+    """A jittered 8 x 8 patch with the central cells removed (one wound loop)."""
+    return hexagonal_patch(8, 8, jitter=0.4, rng=np.random.default_rng(3), hole=(38.0, 33.0, 9.0))
