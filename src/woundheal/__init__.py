@@ -21,7 +21,7 @@ def __getattr__(name):
     # keep `import woundheal` light (per-job start-up is measured): the simulator, with its numba
     # kernels and xarray, loads only when used
     if name == "simulate":
-        from .simulate import simulate
+        from .simulation import simulate
 
         return simulate
     raise AttributeError(name)

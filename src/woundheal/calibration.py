@@ -15,7 +15,7 @@ from .energy import cell_forces
 from .geometry import cell_geometry
 from .motility import single_cell_protrusion
 from .params import Params
-from .simulate import Simulation
+from .simulation import Simulation
 from .state import SimState
 from . import topology
 

@@ -61,7 +61,7 @@ def _run(args) -> int:
     except (ParamError, OSError) as e:
         print(f"woundheal run: {e}", file=sys.stderr)
         return 2
-    from .simulate import SimulationError, simulate
+    from .simulation import SimulationError, simulate
     from .trajectory import write
 
     t0 = time.perf_counter()

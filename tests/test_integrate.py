@@ -1,0 +1,36 @@
+"""The rigid-bond scheme (A03a) against explicit Euler on the finite-stiffness bonds at a step
+small enough to be stable (dt/40 = 0.09 s): wound area at 20 min must agree within 2 %."""
+import numpy as np
+import pytest
+
+import woundheal
+from woundheal import Params
+from woundheal.integrate import rigid_bond_step
+
+
+def test_rigid_bond_keeps_rod_length_and_balances_forces():
+    # one node, one vertex on a rod of length 0.5 along x; a force along the rod drags the node
+    # (friction mu + mu_s), a force across it swings the vertex (friction mu)
+    x = np.array([0.5]); y = np.array([0.0])
+    rx = np.array([0.0]); ry = np.array([0.0])
+    bound = np.array([1], np.int8); node = np.array([0]); l0 = np.array([0.5])
+    alive = np.array([True]); fixed = np.array([False])
+    bfx = np.zeros(1); bfy = np.zeros(1)
+    mu, mu_s, dt = 20.0, 30.0, 1e-3
+    rigid_bond_step(1, alive, bound, node, l0, x, y, rx, ry, np.array([100.0]), np.array([10.0]),
+                    np.zeros(1), np.zeros(1), fixed, mu, mu_s, True, dt, bfx, bfy)
+    assert rx[0] == pytest.approx(100.0 / (mu + mu_s) * dt)
+    assert np.hypot(x[0] - rx[0], y[0] - ry[0]) == pytest.approx(0.5, rel=1e-12)
+    # bond force on the node = P (F - mu V): the part of the load the node carries
+    assert bfx[0] == pytest.approx(100.0 - mu * 100.0 / (mu + mu_s))
+    assert bfy[0] == pytest.approx(0.0)
+
+
+@pytest.mark.slow
+def test_rigid_bonds_match_explicit_substeps_at_20_min():
+    common = dict(t_max=20.0, output_geometry=False, strain_energy_every=100000)
+    a = woundheal.simulate(Params(**common), seed=1)
+    b = woundheal.simulate(Params(integrator="explicit", explicit_substeps=40, **common), seed=1)
+    ra = float(a.wound_area[-1] / a.wound_area[0])
+    rb = float(b.wound_area[-1] / b.wound_area[0])
+    assert abs(ra / rb - 1) < 0.02, (ra, rb)
