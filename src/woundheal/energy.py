@@ -97,8 +97,10 @@ def cell_forces(cells, cell_n, x, y, K, A0, Gamma, gamma, fx, fy):
             ex2 = x[vn] - x[u]
             ey2 = y[vn] - y[u]
             l2 = math.sqrt(ex2 * ex2 + ey2 * ey2)
-            dPx = ex1 / l1 - ex2 / l2
-            dPy = ey1 / l1 - ey2 / l2
+            # a zero-length edge (two coincident vertices) has no direction; it contributes no
+            # perimeter gradient rather than a division by zero
+            dPx = (ex1 / l1 if l1 > 0.0 else 0.0) - (ex2 / l2 if l2 > 0.0 else 0.0)
+            dPy = (ey1 / l1 if l1 > 0.0 else 0.0) - (ey2 / l2 if l2 > 0.0 else 0.0)
             fx[u] -= ca * dAx + cp * dPx
             fy[u] -= ca * dAy + cp * dPy
     return areas

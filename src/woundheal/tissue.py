@@ -176,96 +176,87 @@ def relax(st, ip, n_steps, dt, mu_v0=0.0, D_r=0.0, rng=None, t1=True, constrain=
     return fmax
 
 
-@njit(cache=True)
-def _energy_grad(z, cells, cell_n, live, K, A0, Gamma, gamma, wv, wr_phi_fn_kind, R, AR, eps, k_pen,
-                 x, y):
-    """Eq. 1 energy (nN um) of the live vertices packed in z, plus a radial penalty holding the
-    vertices ``wv`` on the wound curve; and its gradient."""
-    m = live.shape[0]
-    for q in range(m):
-        x[live[q]] = z[2 * q]
-        y[live[q]] = z[2 * q + 1]
-    fx = np.zeros(x.shape[0])
-    fy = np.zeros(x.shape[0])
-    e = cell_energy(cells, cell_n, x, y, K, A0, Gamma, gamma)
-    cell_forces(cells, cell_n, x, y, K, A0, Gamma, gamma, fx, fy)
-    for t in range(wv.shape[0]):
-        v = wv[t]
-        r = math.hypot(x[v], y[v])
-        phi = math.atan2(y[v], x[v])
-        if wr_phi_fn_kind == 0:
-            rc = R
-        elif wr_phi_fn_kind == 1:
-            a = R * math.sqrt(AR)
-            b = R / math.sqrt(AR)
-            rc = a * b / math.sqrt((b * math.cos(phi)) ** 2 + (a * math.sin(phi)) ** 2)
-        else:
-            rc = R / math.sqrt(1.0 + eps * eps / 2.0) * (1.0 + eps * math.cos(4.0 * phi))
-        d = r - rc
-        e += 0.5 * k_pen * d * d
-        if r > 0:
-            fx[v] -= k_pen * d * x[v] / r
-            fy[v] -= k_pen * d * y[v] / r
-    g = np.empty(2 * m)
-    for q in range(m):
-        g[2 * q] = -fx[live[q]]
-        g[2 * q + 1] = -fy[live[q]]
-    return e, g
+def fire_minimize(st: SimState, ip: dict, wound=None, max_iter: int = 3000, f_tol: float = 0.5,
+                  refine_every: int = 25, t1: bool = True, max_move: float = 0.05) -> tuple[float, int]:
+    """Minimise the Eq. 1 energy with FIRE (Bitzek et al. 2006), no substrate and no activity.
 
-
-_SHAPE_KIND = {"circle": 0, "ellipse": 1, "flower": 2}
-
-
-def minimize_energy(st: SimState, ip: dict, wound=None, maxiter: int = 400, rounds: int = 3,
-                    t1: bool = True) -> float:
-    """Minimise the Eq. 1 energy with L-BFGS (no substrate, no activity), alternating with edge
-    refinement and T1s; with ``wound = (shape, R, AR, eps)`` the wound vertices are held on the
-    target curve (stiff radial penalty, then exact projection; A36).
-
-    Returns the final largest force (nN) on the vertices that are free to move."""
-    from scipy.optimize import minimize
-
-    k_pen = 1e4
+    Inertial descent with per-step moves capped at ``max_move`` (um), so no cell folds; edge
+    refinement (and T1s unless a wound is held) every ``refine_every`` iterations. With
+    ``wound = (shape, R, AR, eps)`` the hole's vertices are projected onto the target curve after
+    every move and only their tangential force counts (A36). Stops when the largest force on a
+    free vertex is below ``f_tol`` (nN). Returns (that force, iterations).
+    """
+    Fs = ip["K"] * ip["A0"] ** 1.5  # force scale (nN), 200 nN by default
+    dt, dt_max = 0.05, 0.5
+    alpha0, alpha = 0.1, 0.1
+    n_pos = 0
+    vx = np.zeros(st.capacity)
+    vy = np.zeros(st.capacity)
     fmax = np.inf
-    for rnd in range(rounds):
-        topology.refine(st, ip["L_max"], ip["L_min"], ip["L_star"])
-        if t1 and wound is None:
-            topology.t1_step(st, ip["L_star"], st.mode, ip["K"], ip["A0"], ip["Gamma"], ip["gamma"], 0.0,
-                             L_new_min=ip["L_min"])
-        live = np.flatnonzero(st.alive[:st.n_vert])
-        if wound is not None:
-            _project(st, wound)
-            bs = topology.boundary(st)
-            wv = np.flatnonzero(bs[1][:st.n_vert] == 1)
-            kind, R, AR, eps = _SHAPE_KIND[wound[0]], wound[1], wound[2], wound[3]
-        else:
-            wv = np.zeros(0, np.int64)
-            kind, R, AR, eps = 0, 0.0, 1.0, 0.0
-        z0 = np.empty(2 * live.size)
-        z0[0::2] = st.x[live]
-        z0[1::2] = st.y[live]
-        args = (st.cells, st.cell_n, live, ip["K"], ip["A0"], ip["Gamma"], ip["gamma"], wv, kind,
-                R, AR, eps, k_pen, st.x, st.y)
-        res = minimize(_energy_grad, z0, args=args, jac=True, method="L-BFGS-B",
-                       options=dict(maxiter=maxiter, gtol=1e-4, maxcor=20))
-        _energy_grad(res.x, *args)  # leaves the optimum in st.x, st.y
-        if not _mesh_ok(st):
-            # a long quasi-Newton step folded a cell: undo it and take capped gradient steps
-            st.x[live] = z0[0::2]
-            st.y[live] = z0[1::2]
-            relax(st, ip, 100, 0.01, t1=False,
-                  constrain=(lambda s_, fx, fy: _constrain_free(s_, wound)) if wound else None)
-            _energy_grad(np.column_stack([st.x[live], st.y[live]]).ravel(), *args)
-            g = _energy_grad(np.column_stack([st.x[live], st.y[live]]).ravel(), *args)[1].reshape(-1, 2)
-        else:
-            g = res.jac.reshape(-1, 2)
-        free = np.ones(live.size, bool)
+    wv = np.zeros(0, np.int64)
+    it = 0
+    for it in range(max_iter):
+        if it % refine_every == 0:
+            n_old = st.n_vert
+            topology.refine(st, ip["L_max"], ip["L_min"], ip["L_star"])
+            if t1:
+                topology.t1_step(st, ip["L_star"], st.mode, ip["K"], ip["A0"], ip["Gamma"], ip["gamma"],
+                                 0.0, L_new_min=ip["L_min"])
+            if st.capacity != vx.shape[0] or st.n_vert != n_old:
+                # vertex slots changed (new, merged or compacted): restart the inertia
+                vx = np.zeros(st.capacity)
+                vy = np.zeros(st.capacity)
+            if wound is not None:
+                _project(st, wound)
+                bs = topology.boundary(st)
+                wv = np.flatnonzero(bs[1][:st.n_vert] == 1)
+        fx = np.zeros(st.capacity)
+        fy = np.zeros(st.capacity)
+        cell_forces(st.cells, st.cell_n, st.x, st.y, ip["K"], ip["A0"], ip["Gamma"], ip["gamma"], fx, fy)
+        fx /= Fs
+        fy /= Fs
         if wv.size:
-            free[np.searchsorted(live, wv)] = False
-        fmax = float(np.max(np.hypot(g[free, 0], g[free, 1]))) if free.any() else 0.0
-    if wound is not None:
-        _project(st, wound)
-    return fmax
+            # keep only the component along the curve (radial projection keeps them on it)
+            r = np.hypot(st.x[wv], st.y[wv])
+            ux, uy = st.x[wv] / r, st.y[wv] / r
+            fr = fx[wv] * ux + fy[wv] * uy
+            fx[wv] -= fr * ux
+            fy[wv] -= fr * uy
+            vr = vx[wv] * ux + vy[wv] * uy
+            vx[wv] -= vr * ux
+            vy[wv] -= vr * uy
+        n = st.n_vert
+        fmax = float(np.sqrt(np.max(fx[:n] ** 2 + fy[:n] ** 2))) * Fs
+        if fmax < f_tol:
+            break
+        P = float(np.dot(fx[:n], vx[:n]) + np.dot(fy[:n], vy[:n]))
+        if P > 0:
+            vn = math.sqrt(float(np.dot(vx[:n], vx[:n]) + np.dot(vy[:n], vy[:n])))
+            fn = math.sqrt(float(np.dot(fx[:n], fx[:n]) + np.dot(fy[:n], fy[:n])))
+            if fn > 0:
+                vx[:n] = (1 - alpha) * vx[:n] + alpha * vn * fx[:n] / fn
+                vy[:n] = (1 - alpha) * vy[:n] + alpha * vn * fy[:n] / fn
+            n_pos += 1
+            if n_pos > 5:
+                dt = min(dt * 1.1, dt_max)
+                alpha *= 0.99
+        else:
+            vx[:n] = 0.0
+            vy[:n] = 0.0
+            dt *= 0.5
+            alpha = alpha0
+            n_pos = 0
+        vx[:n] += fx[:n] * dt
+        vy[:n] += fy[:n] * dt
+        dx = vx[:n] * dt
+        dy = vy[:n] * dt
+        d = np.hypot(dx, dy)
+        sc = np.where(d > max_move, max_move / np.maximum(d, 1e-300), 1.0)
+        st.x[:n] += dx * sc
+        st.y[:n] += dy * sc
+        if wv.size:
+            _project(st, wound)
+    return fmax, it
 
 
 def _mesh_ok(st) -> bool:
@@ -323,11 +314,13 @@ def make_wounded_tissue(params, rng: np.random.Generator, ip=None) -> tuple[SimS
     st = SimState.from_polygons(x, y, loops)
     st.theta = 2 * np.pi * rng.random(st.n_cells)
     st.mode[:] = BULK
-    # 2. refine, minimise (capped gradient steps), active relaxation (dt of the run; T1s on)
-    relax(st, ip, 150, 0.01, t1=True)
+    # 2. refine, minimise, active relaxation (dt of the run; T1s on), minimise again
+    relax(st, ip, 20, 0.01, t1=True)  # capped steps first: the raw Voronoi has very short edges
+    fire_minimize(st, ip)
     n_active = int(round(ip["relax_time"] / ip["dt"]))
     if n_active > 0:
         relax(st, ip, n_active, ip["dt"], mu_v0=ip["mu"] * ip["v0"], D_r=ip["D_r"], rng=rng, t1=True)
+    pre_resid, _ = fire_minimize(st, ip)
     # 3. wound: remove cells with a vertex inside the curve, keep the N nearest the centre
     A, _, ccx, ccy = cell_geometry(st.cells, st.cell_n, st.x, st.y)
     inside_v = np.zeros(st.capacity, bool)
@@ -363,15 +356,14 @@ def make_wounded_tissue(params, rng: np.random.Generator, ip=None) -> tuple[SimS
     # project the hole's vertices onto the curve, then minimise with them sliding along it (A36)
     wound = (shape, R, AR, eps)
     _project(st, wound)
-    topology.refine(st, ip["L_max"], ip["L_min"], ip["L_star"])
-    resid = relax(st, ip, 300, 0.01, t1=False, constrain=lambda s_, fx, fy: _constrain_free(s_, wound))
+    resid, n_it = fire_minimize(st, ip, wound=wound, t1=True)
     st.compact()
     try:
         check_mesh(st.cells, st.cell_n, st.x, st.y, st.alive[:st.capacity], "after wounding")
     except MeshError as e:
         raise TissueError(str(e)) from None
     diag = dict(n_initial_cells=n_total, n_removed_wound=n_removed_wound,
-                relax_residual_force=resid)
+                prewound_residual_force=pre_resid, relax_residual_force=resid, relax_iterations=n_it)
     return st, diag
 
 
