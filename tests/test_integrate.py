@@ -34,3 +34,23 @@ def test_rigid_bonds_match_explicit_substeps_at_20_min():
     ra = float(a.wound_area[-1] / a.wound_area[0])
     rb = float(b.wound_area[-1] / b.wound_area[0])
     assert abs(ra / rb - 1) < 0.02, (ra, rb)
+
+
+def test_quasistatic_substrate_is_in_equilibrium_where_unbound():
+    """With no node friction, the spring force on every free node without bonds vanishes after
+    each step (the implicit solve), while bound nodes carry their vertices' loads."""
+    from woundheal.simulation import Simulation
+
+    sim = Simulation(Params(substrate="quasistatic"), seed=2)
+    for _ in range(2):
+        sim.step()
+    st = sim.st
+    fsx, fsy = sim.quasistatic.spring_forces(st.rx, st.ry, st.r0x, st.r0y)
+    has_bond = np.zeros(st.rx.size, bool)
+    n = st.n_vert
+    has_bond[st.node[:n][(st.bound[:n] == 1) & st.alive[:n]]] = True
+    free = ~has_bond & ~st.node_fixed
+    f_unbound = np.hypot(fsx[free], fsy[free]).max()
+    f_bound = np.hypot(fsx[has_bond], fsy[has_bond]).max()
+    assert f_bound > 1.0
+    assert f_unbound < 1e-3 * f_bound

@@ -14,7 +14,7 @@ import math
 import numpy as np
 from numba import njit
 
-from .substrate import nearest_node
+from .substrate import nearest_node_lattice
 
 __all__ = ["catch_bond_koff", "update_adhesions", "bond_energy", "step_probability"]
 
@@ -41,7 +41,7 @@ def catch_bond_koff(f, k0, k1, f0, f1, printed):
 @njit(cache=True)
 def update_adhesions(alive, n_vert, x, y, rx, ry, bound, node, l0, bond_fx, bond_fy, u_off, u_on,
                      p_off, p_on, catch, printed, k0, k1, f0, f1, dt, linear, snap, v_flag,
-                     gx0, gy0, gh, gnbx, gnby, gstart, gitems):
+                     lx0, ly0, la, lnx, lny):
     """One adhesion update (step 1 of Section 3.13).
 
     Bound vertices unbind with probability ``p_off`` (or the catch-bond rate at their current
@@ -69,9 +69,7 @@ def update_adhesions(alive, n_vert, x, y, rx, ry, bound, node, l0, bond_fx, bond
                 n_off += 1
         else:
             if u_on[v] < p_on:
-                j = nearest_node(x[v], y[v], rx, ry, gx0, gy0, gh, gnbx, gnby, gstart, gitems)
-                if j < 0:
-                    continue
+                j = nearest_node_lattice(x[v], y[v], rx, ry, lx0, ly0, la, lnx, lny)
                 bound[v] = 1
                 node[v] = j
                 if snap and v_flag[v] == 1:
@@ -85,12 +83,12 @@ def update_adhesions(alive, n_vert, x, y, rx, ry, bound, node, l0, bond_fx, bond
 
 
 @njit(cache=True)
-def bind_all(alive, n_vert, x, y, rx, ry, bound, node, l0, gx0, gy0, gh, gnbx, gnby, gstart, gitems):
+def bind_all(alive, n_vert, x, y, rx, ry, bound, node, l0, lx0, ly0, la, lnx, lny):
     """Bind every live vertex to its nearest node at rest (A24)."""
     for v in range(n_vert):
         if not alive[v]:
             continue
-        j = nearest_node(x[v], y[v], rx, ry, gx0, gy0, gh, gnbx, gnby, gstart, gitems)
+        j = nearest_node_lattice(x[v], y[v], rx, ry, lx0, ly0, la, lnx, lny)
         bound[v] = 1
         node[v] = j
         l0[v] = math.hypot(x[v] - rx[j], y[v] - ry[j])

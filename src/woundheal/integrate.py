@@ -31,7 +31,8 @@ import math
 import numpy as np
 from numba import njit
 
-__all__ = ["rigid_bond_step", "explicit_bond_forces", "euler_move", "L0_PIN"]
+__all__ = ["rigid_bond_step", "explicit_bond_forces", "euler_move", "L0_PIN", "QuasiStaticSubstrate",
+           "rigid_bond_move_given_nodes"]
 
 L0_PIN = 1e-9  # um: a bond shorter than this pins the vertex to the node (no pivot direction)
 
@@ -121,6 +122,181 @@ def rigid_bond_step(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, fnx, f
         rx[j] += Vx[j] * dt
         ry[j] += Vy[j] * dt
     # project bound vertices back onto their rods (second-order drift of the pivot)
+    for v in range(n_vert):
+        if not alive[v] or bound[v] == 0:
+            continue
+        j = node[v]
+        if l0[v] > L0_PIN:
+            dx = x[v] - rx[j]
+            dy = y[v] - ry[j]
+            d = math.sqrt(dx * dx + dy * dy)
+            if d > 0.0:
+                x[v] = rx[j] + l0[v] * dx / d
+                y[v] = ry[j] + l0[v] * dy / d
+        else:
+            x[v] = rx[j]
+            y[v] = ry[j]
+    return dmax
+
+
+@njit(cache=True)
+def _blocks(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, mu, m11, m12, m22, b1, b2):
+    for v in range(n_vert):
+        if not alive[v] or bound[v] == 0:
+            continue
+        j = node[v]
+        if l0[v] > L0_PIN:
+            dx = x[v] - rx[j]
+            dy = y[v] - ry[j]
+            d = math.sqrt(dx * dx + dy * dy)
+            nx_ = dx / d
+            ny_ = dy / d
+            fn = fx[v] * nx_ + fy[v] * ny_
+            m11[j] += mu * nx_ * nx_
+            m12[j] += mu * nx_ * ny_
+            m22[j] += mu * ny_ * ny_
+            b1[j] += fn * nx_
+            b2[j] += fn * ny_
+        else:
+            m11[j] += mu
+            m22[j] += mu
+            b1[j] += fx[v]
+            b2[j] += fy[v]
+
+
+@njit(cache=True)
+def _block_matvec(m11, m12, m22, v):
+    n = m11.shape[0]
+    out = np.empty(2 * n)
+    for j in range(n):
+        out[2 * j] = m11[j] * v[2 * j] + m12[j] * v[2 * j + 1]
+        out[2 * j + 1] = m12[j] * v[2 * j] + m22[j] * v[2 * j + 1]
+    return out
+
+
+class QuasiStaticSubstrate:
+    """Quasi-static substrate (A02 variant): nodes carry no friction, so each step solves
+
+        (M + dt K) V = -K u + b,
+
+    for the node velocities V, where K is the linear stiffness of the spring lattice (small
+    strain, assembled once), u the node displacements, M = mu sum_a P_a the friction of the
+    vertices bound to each node and b = sum_a P_a F_a their loads. Nodes without bonds are then in
+    equilibrium to first order in dt. Solved by conjugate gradients, warm-started from the
+    previous step's V. Units: nN, um, hr."""
+
+    def __init__(self, r0x, r0y, sa, sb, k_s, fixed):
+        import scipy.sparse as sp
+
+        n = r0x.size
+        ex = r0x[sb] - r0x[sa]
+        ey = r0y[sb] - r0y[sa]
+        L = np.hypot(ex, ey)
+        ex, ey = ex / L, ey / L
+        blocks = [(ex * ex, 0, 0), (ex * ey, 0, 1), (ey * ex, 1, 0), (ey * ey, 1, 1)]
+        rows, cols, vals = [], [], []
+        for val, di, dj in blocks:
+            v = k_s * val
+            for (p, q, s) in ((sa, sa, 1.0), (sb, sb, 1.0), (sa, sb, -1.0), (sb, sa, -1.0)):
+                rows.append(2 * p + di)
+                cols.append(2 * q + dj)
+                vals.append(s * v)
+        K = sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                          shape=(2 * n, 2 * n))
+        free = np.repeat(~np.asarray(fixed, bool), 2)
+        self.free = free
+        self.K = K
+        self.Kff = K[free][:, free].tocsr()
+        self.V = np.zeros(int(free.sum()))
+        self.n = n
+        self.kdiag = self.Kff.diagonal()
+
+    def spring_forces(self, rx, ry, r0x, r0y):
+        u = np.empty(2 * self.n)
+        u[0::2] = rx - r0x
+        u[1::2] = ry - r0y
+        f = -(self.K @ u)
+        return f[0::2].copy(), f[1::2].copy()
+
+    def velocities(self, n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, mu, dt, r0x, r0y,
+                   rtol=1e-8):
+        from scipy.sparse.linalg import LinearOperator, cg
+
+        n = self.n
+        m11 = np.zeros(n)
+        m12 = np.zeros(n)
+        m22 = np.zeros(n)
+        b1 = np.zeros(n)
+        b2 = np.zeros(n)
+        _blocks(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, mu, m11, m12, m22, b1, b2)
+        fsx, fsy = self.spring_forces(rx, ry, r0x, r0y)
+        rhs = np.empty(2 * n)
+        rhs[0::2] = fsx + b1
+        rhs[1::2] = fsy + b2
+        free = self.free
+        Kff = self.Kff
+        mdiag = np.empty(2 * n)
+        mdiag[0::2] = m11
+        mdiag[1::2] = m22
+
+        def mv(v):
+            full = np.zeros(2 * n)
+            full[free] = v
+            return _block_matvec(m11, m12, m22, full)[free] + dt * (Kff @ v)
+
+        A = LinearOperator((free.sum(), free.sum()), matvec=mv, dtype=float)
+        pre = 1.0 / (mdiag[free] + dt * self.kdiag)
+        P = LinearOperator(A.shape, matvec=lambda v: pre * v, dtype=float)
+        V, info = cg(A, rhs[free], x0=self.V, rtol=rtol, maxiter=2000, M=P)
+        if info != 0:
+            raise RuntimeError(f"quasi-static substrate solve did not converge (info={info})")
+        self.V = V
+        full = np.zeros(2 * n)
+        full[free] = V
+        return full[0::2].copy(), full[1::2].copy()
+
+
+@njit(cache=True)
+def rigid_bond_move_given_nodes(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, Vx, Vy, mu,
+                                dt, bond_fx, bond_fy):
+    """Vertex update of the rigid-bond scheme for given node velocities (quasi-static case);
+    moves nodes and vertices and projects bound vertices onto their rods. Returns the largest
+    vertex displacement (um)."""
+    dmax = 0.0
+    for v in range(n_vert):
+        if not alive[v]:
+            continue
+        if bound[v] == 0:
+            vx = fx[v] / mu
+            vy = fy[v] / mu
+        else:
+            j = node[v]
+            if l0[v] > L0_PIN:
+                dx = x[v] - rx[j]
+                dy = y[v] - ry[j]
+                d = math.sqrt(dx * dx + dy * dy)
+                nx_ = dx / d
+                ny_ = dy / d
+                vn = Vx[j] * nx_ + Vy[j] * ny_
+                fn = fx[v] * nx_ + fy[v] * ny_
+                vx = vn * nx_ + (fx[v] - fn * nx_) / mu
+                vy = vn * ny_ + (fy[v] - fn * ny_) / mu
+                bn = fn - mu * vn
+                bond_fx[v] = bn * nx_
+                bond_fy[v] = bn * ny_
+            else:
+                vx = Vx[j]
+                vy = Vy[j]
+                bond_fx[v] = fx[v] - mu * Vx[j]
+                bond_fy[v] = fy[v] - mu * Vy[j]
+        x[v] += vx * dt
+        y[v] += vy * dt
+        dd = math.sqrt(vx * vx + vy * vy) * dt
+        if dd > dmax or dd != dd:
+            dmax = dd if dd == dd else np.inf
+    for j in range(rx.shape[0]):
+        rx[j] += Vx[j] * dt
+        ry[j] += Vy[j] * dt
     for v in range(n_vert):
         if not alive[v] or bound[v] == 0:
             continue

@@ -18,21 +18,39 @@ import math
 import time as _time
 
 import numpy as np
+from numba import njit
 
 from . import topology
 from .adhesion import bind_all, step_probability, update_adhesions
 from .energy import cell_forces, purse_string_forces
 from .geometry import cell_geometry
-from .integrate import euler_move, explicit_bond_forces, rigid_bond_step
+from .integrate import (QuasiStaticSubstrate, euler_move, explicit_bond_forces,
+                        rigid_bond_move_given_nodes, rigid_bond_step)
 from .motility import (active_forces, purse_string_edges, segment_curvatures,
                        update_modes_curvature, update_modes_stochastic, wound_segments)
 from .params import Params
 from .state import SimState
-from .substrate import (boundary_nodes, build_node_grid, lattice_springs, make_lattice,
-                        spring_forces)
+from .substrate import boundary_nodes, lattice_springs, make_lattice, spring_forces
 from .tissue import make_wounded_tissue
 
 __all__ = ["simulate", "SimulationError", "Simulation"]
+
+
+@njit(cache=True)
+def _loops_signed_area(lv, lid, x, y):
+    """Sum of the signed shoelace areas of concatenated loops (um^2)."""
+    a2 = 0.0
+    n = lv.shape[0]
+    for q in range(n):
+        u = lv[q]
+        nxt = q + 1
+        if nxt == n or lid[nxt] != lid[q]:
+            nxt = q
+            while nxt > 0 and lid[nxt - 1] == lid[q]:
+                nxt -= 1
+        v = lv[nxt]
+        a2 += x[u] * y[v] - x[v] * y[u]
+    return 0.5 * a2
 
 
 class SimulationError(RuntimeError):
@@ -76,12 +94,15 @@ class Simulation:
         if st.lattice is None:
             setup_substrate(st, p, ip)
         self.substrate_moves = p.substrate == "elastic"
+        self.quasistatic = None
         if p.substrate == "quasistatic":
-            raise NotImplementedError(
-                "substrate='quasistatic' is not implemented yet; use 'elastic' (default) or 'rigid'")
-        g = build_node_grid(st.rx, st.ry, st.lattice)
+            if p.integrator != "rigid_bonds":
+                raise ValueError("substrate='quasistatic' needs integrator='rigid_bonds'")
+            self.quasistatic = QuasiStaticSubstrate(st.r0x, st.r0y, st.spring_a, st.spring_b,
+                                                    ip["k_s"], st.node_fixed)
+        lat = st.lattice
         bind_all(st.alive, st.n_vert, st.x, st.y, st.rx, st.ry, st.bound, st.node, st.l0,
-                 g.x0, g.y0, g.h, g.nbx, g.nby, g.start, g.items)
+                 lat.x_min, lat.y_min, lat.a, lat.nx, lat.ny)
         self.p_off = step_probability(p.k_off, ip["dt"], p.probability)
         self.p_on = step_probability(p.k_on, ip["dt"], p.probability)
         # switching is min(1, k_p dt) per step as S1 Fig writes it, so k_p = 1000 switches every
@@ -102,10 +123,11 @@ class Simulation:
         self.closure_time_5pct = math.nan
 
     # ------------------------------------------------------------------ helpers
-    @staticmethod
-    def wound_area(bs) -> float:
-        kind, area = bs[4], bs[5]
-        return float(-area[kind == 1].sum())
+    def wound_area(self, bs) -> float:
+        """Total wound area (um^2) of this step's wound loops at the current positions."""
+        kind, loop_v, loop_id = bs[4], bs[2], bs[3]
+        m = np.isin(loop_id, np.flatnonzero(kind == 1))
+        return float(-_loops_signed_area(loop_v[m], loop_id[m], self.st.x, self.st.y))
 
     def _error(self, what: str, advice: str = "") -> SimulationError:
         st, p = self.st, self.p
@@ -122,13 +144,13 @@ class Simulation:
         # 1. adhesions
         u_off = rng.random(n)
         u_on = rng.random(n)
-        g = build_node_grid(st.rx, st.ry, st.lattice)
+        lat = st.lattice
         update_adhesions(st.alive, n, st.x, st.y, st.rx, st.ry, st.bound, st.node, st.l0,
                          st.bond_fx, st.bond_fy, u_off, u_on, self.p_off, self.p_on,
                          p.adhesion != "constant", p.adhesion == "catch_printed",
                          ip["catch_k0"], ip["catch_k1"], ip["catch_f0"], ip["catch_f1"], ip["dt"],
-                         p.probability == "linear", p.bind_snap, self.bs[1], g.x0, g.y0, g.h,
-                         g.nbx, g.nby, g.start, g.items)
+                         p.probability == "linear", p.bind_snap, self.bs[1], lat.x_min, lat.y_min,
+                         lat.a, lat.nx, lat.ny)
         # 2. refinement
         topology.refine(st, ip["L_max"], ip["L_min"], ip["L_star"], self.bs)
         bs = topology.boundary(st)
@@ -158,7 +180,15 @@ class Simulation:
                                    ip["kappa_star"])
         self.seg = (seg_cell, seg_start, seg_len, wlen)
         # 5. move
-        if p.integrator == "rigid_bonds":
+        if self.quasistatic is not None:
+            fx, fy, _, _ = self.forces(bs, self.seg)
+            Vx, Vy = self.quasistatic.velocities(st.n_vert, st.alive, st.bound, st.node, st.l0,
+                                                 st.x, st.y, st.rx, st.ry, fx, fy, ip["mu"],
+                                                 ip["dt"], st.r0x, st.r0y)
+            dmax = rigid_bond_move_given_nodes(st.n_vert, st.alive, st.bound, st.node, st.l0,
+                                               st.x, st.y, st.rx, st.ry, fx, fy, Vx, Vy, ip["mu"],
+                                               ip["dt"], st.bond_fx, st.bond_fy)
+        elif p.integrator == "rigid_bonds":
             fx, fy, fnx, fny = self.forces(bs, self.seg)
             dmax = rigid_bond_step(st.n_vert, st.alive, st.bound, st.node, st.l0, st.x, st.y,
                                    st.rx, st.ry, fx, fy, fnx, fny, st.node_fixed, ip["mu"],

@@ -19,7 +19,7 @@ import numpy as np
 from numba import njit
 
 __all__ = ["Lattice", "make_lattice", "lattice_springs", "spring_forces", "spring_energy",
-           "NodeGrid", "build_node_grid", "nearest_node"]
+           "NodeGrid", "build_node_grid", "nearest_node", "nearest_node_lattice", "boundary_nodes"]
 
 
 class Lattice(NamedTuple):
@@ -83,7 +83,7 @@ def boundary_nodes(lat: Lattice) -> np.ndarray:
     return (i == 0) | (i == lat.nx - 1) | (j == 0) | (j == lat.ny - 1)
 
 
-@njit(cache=True)
+@njit(cache=True, fastmath=True)
 def spring_forces(rx, ry, sa, sb, k_s, a, fx, fy):
     """Add the harmonic spring forces (nN) on every node to ``fx, fy``.
 
@@ -193,4 +193,47 @@ def nearest_node(px, py, rx, ry, x0, y0, h, nbx, nby, start, items):
         if best >= 0 and math.sqrt(bd) <= ring * h:
             break
         ring += 1
+    return best
+
+
+@njit(cache=True)
+def nearest_node_lattice(px, py, rx, ry, x_min, y_min, a, nx, ny):
+    """Index of the node nearest to (px, py) on the deformed lattice: start from the reference
+    lattice site under the point and walk to closer neighbours until none is closer. Exact for a
+    deformed lattice that remains a Delaunay-like triangulation (small strain); O(1) per query."""
+    dy = a * math.sqrt(3.0) / 2.0
+    j = int(round((py - y_min) / dy))
+    j = min(max(j, 0), ny - 1)
+    i = int(round((px - x_min) / a - 0.5 * (j % 2)))
+    i = min(max(i, 0), nx - 1)
+    best = j * nx + i
+    bd = (rx[best] - px) ** 2 + (ry[best] - py) ** 2
+    for _ in range(nx + ny):
+        improved = False
+        jj = best // nx
+        ii = best - jj * nx
+        sh = jj % 2
+        for t in range(6):
+            if t == 0:
+                qi, qj = ii + 1, jj
+            elif t == 1:
+                qi, qj = ii - 1, jj
+            elif t == 2:
+                qi, qj = ii - 1 + sh, jj + 1
+            elif t == 3:
+                qi, qj = ii + sh, jj + 1
+            elif t == 4:
+                qi, qj = ii - 1 + sh, jj - 1
+            else:
+                qi, qj = ii + sh, jj - 1
+            if qi < 0 or qi >= nx or qj < 0 or qj >= ny:
+                continue
+            q = qj * nx + qi
+            d = (rx[q] - px) ** 2 + (ry[q] - py) ** 2
+            if d < bd:
+                bd = d
+                best = q
+                improved = True
+        if not improved:
+            break
     return best

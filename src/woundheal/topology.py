@@ -170,7 +170,22 @@ def merge_vertices(cells, cell_n, vc, vcn, x, y, alive, bound, node, n_vert, L_m
     The sole interior vertex of a wound segment longer than ``L_seg`` is kept (A08). A deleted
     vertex loses its bond (A23). Returns the number merged."""
     merged = 0
-    for w in range(n_vert):
+    # only vertices at the end of a short edge can qualify (l1 + l2 < L_star implies
+    # min(l1, l2) < L_star / 2), so find those edges first instead of visiting every vertex
+    thresh = max(L_min, 0.5 * L_star)
+    cand = np.empty(2 * int(cell_n.sum()), np.int64)
+    nc_ = 0
+    for i in range(cell_n.shape[0]):
+        n = cell_n[i]
+        for k in range(n):
+            u = cells[i, k]
+            v = cells[i, (k + 1) % n]
+            if math.hypot(x[v] - x[u], y[v] - y[u]) < thresh:
+                cand[nc_] = u
+                cand[nc_ + 1] = v
+                nc_ += 2
+    for q in range(nc_):
+        w = cand[q]
         if not alive[w] or vcn[w] == 0 or vcn[w] > 2:
             continue
         if vcn[w] + (v_flag[w] > 0) != 2:
@@ -275,6 +290,8 @@ def t1_transitions(cells, cell_n, vc, vcn, x, y, alive, bound, node, n_vert, L_s
             u = cells[i, k]
             v = cells[i, (k + 1) % n]
             if edge_flag[i, k] == 0 and u > v:
+                continue
+            if vcn[u] + (v_flag[u] > 0) != 3 or vcn[v] + (v_flag[v] > 0) != 3:
                 continue
             if math.hypot(x[v] - x[u], y[v] - y[u]) >= L_star:
                 continue

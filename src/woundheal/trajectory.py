@@ -57,7 +57,7 @@ class Recorder:
         alive = st.alive[:n]
         edge_flag, v_flag, loop_v, loop_id, loop_kind, loop_area = bs[:6]
         wound_loops = np.flatnonzero(loop_kind == 1)
-        area = float(-loop_area[wound_loops].sum())
+        area = 0.0  # from the positions after the move (the loops' structure is this step's)
         per = 0.0
         cxw = cyw = 0.0
         a_sum = 0.0
@@ -68,6 +68,7 @@ class Recorder:
             per += float(np.sum(np.hypot(np.roll(px, -1) - px, np.roll(py, -1) - py)))
             cr = px * np.roll(py, -1) - np.roll(px, -1) * py
             a2 = cr.sum()
+            area -= 0.5 * float(a2)
             if a2 != 0:
                 cxw += float(((px + np.roll(px, -1)) * cr).sum() / 3.0)
                 cyw += float(((py + np.roll(py, -1)) * cr).sum() / 3.0)

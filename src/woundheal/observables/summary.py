@@ -1,0 +1,267 @@
+"""One run's scalar observables as a 0-d xarray Dataset, and stacking of many runs into a grid.
+
+:func:`summarize` returns every scalar the figures and claims use, each a 0-d variable with
+``units``, ``long_name`` and the ``figure`` it serves. The run's parameters are 0-d coordinates
+under their own names (``k_p``, ``E_s``, ...), with ``seed`` and ``replicate`` (= seed), so that
+summaries of a sweep concatenate along any swept parameter and ``replicate``
+(:func:`stack_runs`, or ``xr.concat`` + ``set_index`` + ``unstack``).
+
+Observables that need data the file lacks are NaN and carry a ``missing`` attribute naming the
+reason (e.g. "substrate displacements not recorded"); <SE> then falls back to the recorded
+``substrate_strain_energy`` series.
+"""
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import xarray as xr
+
+from . import adhesion, closure, geometry, kinematics, topology
+from . import traction_obs as TO
+from ._frames import frames, nanmean, time_window, trapezoid_mean
+
+__all__ = ["summarize", "stack_runs", "params_coords"]
+
+NO_GEOMETRY = "per-frame geometry not recorded (output_geometry was false)"
+
+
+def params_coords(f) -> dict:
+    """0-d coordinates of the run's parameters (bools kept as bool), plus seed/replicate."""
+    from ..params import Params
+
+    base = Params().to_dict()
+    base.update({k: v for k, v in f.params.items() if k in base})
+    coords = {k: ((), v) for k, v in base.items()}
+    seed = int(f.seed) if f.seed is not None else -1
+    coords["seed"] = ((), seed)
+    coords["replicate"] = ((), seed)
+    return coords
+
+
+def _frac_window_mean(t, y, tc, lo, hi):
+    m = time_window(t, lo * tc, hi * tc)
+    return nanmean(np.asarray(y, dtype=float)[m])
+
+
+def _at(t, y, when):
+    """Value at the frame nearest ``when`` (same units as t)."""
+    if not np.isfinite(when) or len(t) == 0:
+        return np.nan
+    return float(np.asarray(y)[int(np.abs(np.asarray(t) - when).argmin())])
+
+
+def summarize(trajectory, law: str = "paper", h_g: float | None = None, traction_stride: int = 1,
+              traction: bool = True) -> xr.Dataset:
+    """Every scalar observable of one run (see the module docstring and docs/observables.md).
+
+    ``law``: stress law of the traction observables ("paper", used by the figures, spec A27);
+    ``h_g``: traction grid spacing (um; default the run's ``grid_spacing``);
+    ``traction_stride``: use every n-th stored substrate frame for the traction reductions;
+    ``traction=False`` skips the traction reductions (they become NaN).
+    """
+    f = frames(trajectory)
+    out = {}
+    missing = {}
+
+    def put(name, value, units, long_name, figure="", miss=None, **attrs):
+        a = dict(units=units, long_name=long_name)
+        if figure:
+            a["figure"] = figure
+        if miss:
+            a["missing"] = miss
+        a.update(attrs)
+        out[name] = xr.DataArray(value, attrs=a)
+
+    # ------------------------------------------------------------------ closure
+    c = f.closure
+    tc, win = c["tc"], c["window"]
+    for k, v in closure.closure_times(f).data_vars.items():
+        out[k] = v
+    put("t_end", c["t_end"], "min", "last recorded time")
+    put("closure_timescale", closure.closure_timescale(f), "min",
+        "tau of A(t) = A(0) exp(-t/tau), fit over A in [0.05, 1] A(0)", "S12 Fig, C86")
+    v_fit, r2 = closure.edge_speed_fit(f)
+    put("edge_speed", v_fit, "um hr-1", "linear-fit closing speed of R_eff over A in [0.05, 1] A(0)", "C24")
+    put("edge_speed_r2", r2, "1", "R^2 of the R_eff linear fit", "C24")
+    cov = closure.purse_string_coverage(f).values
+    put("coverage_15min", _at(f.time, cov, 15.0), "1", "purse-string coverage at t = 15 min", "Fig 1G inset, C05")
+    put("coverage_half_tc", _at(f.time, cov, 0.5 * win), "1", "purse-string coverage at 0.5 t_c", "C05")
+    put("coverage_08_tc", _at(f.time, cov, 0.8 * win), "1", "purse-string coverage at 0.8 t_c", "C05")
+    put("coverage_mean", _frac_window_mean(f.time, cov, win, 0, 1), "1",
+        "mean purse-string coverage over [0, t_c]", "Fig 1G inset")
+
+    # ------------------------------------------------------------------ strain energy
+    flag = " (window [0, t_end]: censored run)" if c["censored"] else ""
+    if f.has_substrate or ("substrate_strain_energy" in f.ds
+                           and np.isfinite(f.ds["substrate_strain_energy"].values).any()):
+        src = "auto" if (f.has_substrate or law != "paper") else "recorded"
+        if not f.has_substrate and law != "paper":
+            put("mean_strain_energy", np.nan, "nN um", "<SE>", miss=TO.NO_SUBSTRATE)
+        else:
+            mse = TO.mean_strain_energy(f, law, h_g, src)
+            put("mean_strain_energy", mse["value"], "nN um",
+                "time-averaged substrate strain energy <SE> over [0, t_c]" + flag,
+                "Fig 2B, 2D, 3B, S8 B/D, S11 Fig", source=mse["source"], window_min=mse["window"],
+                censored=int(mse["censored"]))
+    else:
+        put("mean_strain_energy", np.nan, "nN um", "<SE>", miss=TO.NO_SUBSTRATE)
+
+    # ------------------------------------------------------------------ tractions
+    tnames = dict(
+        mean_traction_magnitude=("Pa", "time mean over [0, t_c] of the mean |T| under the tissue" + flag, "S6 Fig, C85"),
+        edge_traction_r_mean=("Pa", "time mean of the mean T_r under the wound-edge cells", "Fig 1F, C16"),
+        edge_traction_r_early=("Pa", "mean T_r under the wound-edge cells, t in [0, 0.15] t_c", "C16"),
+        edge_traction_r_late=("Pa", "mean T_r under the wound-edge cells, t in [0.6, 0.95] t_c", "C16"),
+        edge_traction_r_positive_fraction=("1", "fraction of frames with mean edge T_r > 0", "C17, C18"),
+        band_traction_r_mean=("Pa", "time mean of the mean T_r 10-30 um from the wound boundary", "C17"),
+        edge_traction_rms_ratio=("1", "RMS(T_theta)/RMS(T_r) within 15 um of the wound, over time", "C19"),
+        traction_localisation=("1", "time mean of mean |T| (d < 15 um) / mean |T| (30-45 um)", "C10"),
+        traction_azimuthal_cv=("1", "time mean of the 24-sector CV of |T| within 15 um", "C10, C11"),
+        traction_localisation_03=("1", "C10 localisation at 0.3 t_c", "C10"),
+        traction_localisation_06=("1", "C10 localisation at 0.6 t_c", "C10"),
+        traction_azimuthal_cv_03=("1", "C10 azimuthal CV at 0.3 t_c", "C10"),
+        traction_azimuthal_cv_06=("1", "C10 azimuthal CV at 0.6 t_c", "C10"),
+        mu_eff=("nN hr um-1", "effective friction <F_r / v_r> (|v_r| > 1 um/hr)", "Fig 3F, C35-C37"),
+        mu_eff_ratio=("nN hr um-1", "<F_r> / <v_r> over the same frames", "Fig 3F"),
+        mu_eff_n_frames=("1", "frames used for mu_eff", "Fig 3F"),
+        mean_edge_force_r=("nN", "mean F_r under the wound-edge cells over the mu_eff frames", "Fig 3F"),
+        traction_rel_rms_paper=("1", "S15 grid-vs-direct ||T_B - T_C||/||T_C||, paper's law, mean over 30/36/42 min", "S15 Fig, C09"),
+        traction_r_min_paper=("1", "S15 smallest per-component Pearson r, paper's law", "S15 Fig, C09"),
+        traction_rel_rms_network=("1", "S15 grid-vs-direct rel. RMS error, network law", "S15 Fig, C09"),
+        traction_r_min_network=("1", "S15 smallest per-component Pearson r, network law", "S15 Fig, C09"),
+    )
+    tv = dict.fromkeys(tnames, np.nan)
+    tmiss = None
+    if not f.has_substrate:
+        tmiss = TO.NO_SUBSTRATE
+    elif not traction:
+        tmiss = "traction reductions skipped (traction=False)"
+    else:
+        ser = TO.traction_series(f, law, h_g, traction_stride)
+        t = ser["time"].values
+        tv["mean_traction_magnitude"] = trapezoid_mean(t, ser["mean_abs_T"].values)
+        er = ser["edge_T_r"].values
+        tv["edge_traction_r_mean"] = nanmean(er)
+        tv["edge_traction_r_early"] = _frac_window_mean(t, er, win, 0.0, 0.15)
+        tv["edge_traction_r_late"] = _frac_window_mean(t, er, win, 0.6, 0.95)
+        fin = np.isfinite(er)
+        tv["edge_traction_r_positive_fraction"] = float(np.mean(er[fin] > 0)) if fin.any() else np.nan
+        tv["band_traction_r_mean"] = nanmean(ser["band_T_r"].values)
+        msr, mst = nanmean(ser["edge_band_ms_T_r"].values), nanmean(ser["edge_band_ms_T_theta"].values)
+        tv["edge_traction_rms_ratio"] = float(np.sqrt(mst / msr)) if msr > 0 else np.nan
+        tv["traction_localisation"] = nanmean(ser["localisation"].values)
+        tv["traction_azimuthal_cv"] = nanmean(ser["azimuthal_cv"].values)
+        for frac, sfx in ((0.3, "03"), (0.6, "06")):
+            tv[f"traction_localisation_{sfx}"] = _at(t, ser["localisation"].values, frac * win)
+            tv[f"traction_azimuthal_cv_{sfx}"] = _at(t, ser["azimuthal_cv"].values, frac * win)
+        if f.has_geometry:
+            mu = TO.effective_friction(f, law, h_g, traction_stride)
+            tv["mu_eff"], tv["mu_eff_ratio"] = mu["mu_eff"], mu["ratio"]
+            tv["mu_eff_n_frames"], tv["mean_edge_force_r"] = mu["n_frames"], mu["mean_F_r"]
+            cmp = TO.traction_comparison(f, laws=("paper", "network"), h_g=h_g)
+            for lw in ("paper", "network"):
+                sub = cmp.sel(law=lw)
+                tv[f"traction_rel_rms_{lw}"] = nanmean(sub["rel_rms"].values)
+                rmin = np.fmin(sub["r_x"].values, sub["r_y"].values)
+                tv[f"traction_r_min_{lw}"] = float(np.nanmin(rmin)) if np.isfinite(rmin).any() else np.nan
+    for k, (u, ln, fig) in tnames.items():
+        # every traction reduction is over grid points under (wound-edge) cells
+        miss = tmiss or (NO_GEOMETRY if not f.has_geometry else None)
+        put(k, tv[k], u, ln, fig, miss=miss, law=law)
+
+    # ------------------------------------------------------------------ kinematics
+    kin = dict(
+        guidance=("1", "guidance G: fraction of cells within 30 um of the wound moving toward c_w(t)", "Fig 4C, C66, C67"),
+        guidance_all=("1", "guidance over all cells not on the outer boundary", "Fig 4C"),
+        theta_circular_variance=("1", "circular variance of theta (cells within 30 um)", "Fig 4B, C65"),
+        theta_backward_fraction=("1", "fraction of theta samples with |theta| > 3 pi/4", "Fig 4B, C64"),
+        correlation_length=("um", "first zero crossing of C_vv(r) over [0.1, 0.5] t_c", "S13 Fig, C26"),
+        correlation_length_1e=("um", "distance where C_vv(r) falls to 1/e, over [0.1, 0.5] t_c", "S13 Fig, C26"),
+    )
+    kv = dict.fromkeys(kin, np.nan)
+    if f.has_geometry:
+        th = kinematics.theta_samples(f)["theta"].values
+        kv["guidance"] = float(np.mean(np.abs(th) < np.pi / 2)) if th.size else np.nan
+        kv["guidance_all"] = kinematics.guidance_all(f)
+        kv["theta_circular_variance"] = kinematics.circular_variance(th)
+        kv["theta_backward_fraction"] = float(np.mean(np.abs(th) > 0.75 * np.pi)) if th.size else np.nan
+        cvv = kinematics.velocity_correlation(f, windows=[(0.1, 0.5)]).isel(window=0)
+        kv["correlation_length"] = kinematics.correlation_length(cvv, 0.0)
+        kv["correlation_length_1e"] = kinematics.correlation_length(cvv, float(np.exp(-1)))
+    for k, (u, ln, fig) in kin.items():
+        put(k, kv[k], u, ln, fig, miss=None if f.has_geometry else NO_GEOMETRY)
+
+    # ------------------------------------------------------------------ topology
+    if "t1_time" in f.ds:
+        for k, v in topology.t1_rates(f).data_vars.items():
+            if k == "t1_rate_near_wound_per_cell" and not f.has_geometry:
+                v = v.copy()
+                v.attrs["missing"] = NO_GEOMETRY
+            out[k] = v
+            out[k].attrs.setdefault("figure", "Fig 4D, C68-C70")
+    if f.has_geometry:
+        le = topology.leading_edge_loss(f)
+        put("leading_edge_cells_initial", le["initial"], "1", "leading-edge cells at t = 0", "S12 Fig, C86")
+        put("leading_edge_fractional_loss", le["fractional_loss"], "1",
+            "fraction of initial leading-edge cells off the edge at A = 0.2 A(0)", "S12 Fig, C86",
+            reached=int(le["reached"]), time_min=le["time"])
+    else:
+        n0 = float(f.ds["n_wound_cells"].values[0]) if "n_wound_cells" in f.ds else np.nan
+        put("leading_edge_cells_initial", n0, "1", "leading-edge cells at t = 0", "S12 Fig, C86")
+        put("leading_edge_fractional_loss", np.nan, "1", "leading-edge fractional loss", "C86", miss=NO_GEOMETRY)
+
+    # ------------------------------------------------------------------ geometry and energies
+    shp = geometry.wound_shape(f)
+    big = time_window(f.time, 0.0, win) & (f.area >= 0.1 * f.area[0])
+    circ = shp["circularity"].values
+    put("circularity", nanmean(circ[big]), "1", "time-mean wound circularity 4 pi A/P^2 (A >= 0.1 A0)", "C23")
+    put("circularity_min", float(np.nanmin(circ[big])) if big.any() else np.nan, "1",
+        "minimum circularity over frames with A >= 0.1 A0", "C23")
+    gm = None if f.has_geometry else NO_GEOMETRY
+    put("roughness", nanmean(shp["roughness"].values[big]), "1",
+        "time-mean edge roughness P/P_hull - 1 (A >= 0.1 A0)", "C23, C63", miss=gm)
+    put("aspect_ratio_initial", float(shp["aspect_ratio"].values[0]), "1",
+        "second-moment aspect ratio of the wound at t = 0", "S5 Fig, C54", miss=gm)
+    put("negative_curvature_fraction_half", _at(f.time, shp["negative_curvature_fraction"].values, 0.5 * win),
+        "1", "fraction of perimeter with kappa < 0 at 0.5 t_c", "Fig 2G, C63", miss=gm)
+    tw = time_window(f.time, 0.0, win)
+    for name, var, u, ln, fig in (
+            ("mean_shape_index", "mean_shape_index", "1", "time mean of the mean cell shape index", "S10 Fig B, C73, C78"),
+            ("sd_shape_index", "sd_shape_index", "1", "time mean of the across-cell SD of q_i", "S10 Fig B, C78"),
+            ("mean_tissue_energy", "tissue_energy", "nN um", "time mean of the tissue energy (A40)", "S10 Fig A, C77"),
+            ("mean_adhesion_energy", "adhesion_energy", "nN um", "time mean of the focal-adhesion energy", "S10 Fig F, C80"),
+            ("mean_purse_string_energy", "purse_string_energy", "nN um", "time mean of the purse-string energy", ""),
+            ("mean_bound_fraction", "bound_fraction", "1", "time mean of the bound vertex fraction", "")):
+        val = trapezoid_mean(f.time[tw], f.ds[var].values[tw]) if var in f.ds else np.nan
+        put(name, val, u, ln + " over [0, t_c]", fig, miss=None if var in f.ds else f"{var} not recorded")
+
+    # ------------------------------------------------------------------ adhesion orientation
+    av = dict(crawling_below45=np.nan, purse_string_below45=np.nan, crawling_n=0, purse_string_n=0)
+    if f.has_geometry and "vertex_bond_fx" in f.ds:
+        av = adhesion.bond_angle_fractions(adhesion.bond_angles(f))
+    put("psi_below45_crawling", av["crawling_below45"], "1",
+        "fraction of crawling leading-edge bonds with psi < 45 deg", "S3 Fig A, C20", miss=gm, n=av["crawling_n"])
+    put("psi_below45_purse_string", av["purse_string_below45"], "1",
+        "fraction of purse-string leading-edge bonds with psi < 45 deg", "S3 Fig B, C21, C22", miss=gm,
+        n=av["purse_string_n"])
+
+    ds = xr.Dataset(out, coords=params_coords(f))
+    ds.attrs.update(params=json.dumps(f.params, sort_keys=True), seed=int(f.seed),
+                    woundheal_version=str(f.ds.attrs.get("woundheal_version", "")),
+                    stop_reason=str(f.ds.attrs.get("stop_reason", "")), traction_law=law,
+                    traction_grid_spacing_um=float(TO._hg(f, h_g)),
+                    description="scalar observables of one run (woundheal.observables.summarize)")
+    return ds
+
+
+def stack_runs(summaries, dims=("k_p",)) -> xr.Dataset:
+    """Combine run summaries into one Dataset over the swept parameter ``dims`` and
+    ``replicate`` (each summary must carry those as 0-d coordinates, as :func:`summarize`
+    gives them). Missing grid cells become NaN."""
+    parts = []
+    for s in summaries:
+        s = s.drop_vars("seed", errors="ignore")
+        parts.append(s.expand_dims(list(dims) + ["replicate"]))
+    return xr.combine_by_coords(parts, combine_attrs="drop_conflicts")
+
