@@ -44,3 +44,10 @@ def test_yaml_round_trip(tmp_path):
 def test_set_strings_are_coerced():
     p = load_params(None, ["N=200", "t1=false", "k_p=16", "integrator=explicit"])
     assert p.N == 200 and p.t1 is False and p.k_p == 16.0 and p.integrator == "explicit"
+
+
+def test_named_f_p_values():
+    from woundheal.params import F_P_CALIBRATED
+
+    assert load_params(None, ["f_p=calibrated"]).f_p == F_P_CALIBRATED
+    assert load_params(None, ["f_p=paper"]).f_p == 2.0

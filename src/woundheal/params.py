@@ -15,7 +15,15 @@ import math
 from dataclasses import dataclass, field, fields
 from typing import Any
 
-__all__ = ["Params", "ParamError", "FIELD_INFO", "load_params"]
+__all__ = ["Params", "ParamError", "FIELD_INFO", "load_params", "F_P_CALIBRATED", "NAMED_VALUES"]
+
+#: f_p (uN) that gives an isolated crawling cell 15 um/hr in this implementation (claim C03):
+#: bisection over seeds 0-2, 2 hr after a 10 min transient, measured 14.6 um/hr
+#: (``woundheal.calibration.calibrate_f_p``); the paper's 2 uN gives 3.1 um/hr here.
+F_P_CALIBRATED = 7.75
+
+#: names accepted in place of a number (``--set f_p=calibrated``)
+NAMED_VALUES = {"f_p": {"paper": 2.0, "calibrated": F_P_CALIBRATED}}
 
 
 class ParamError(ValueError):
@@ -38,7 +46,8 @@ class Params:
     Gamma: float = _f(20.0, "nN um^-1", 1e-3, 1000.0, "contractility (Gamma P^2)")
     L_star: float = _f(1.0, "um", 0.01, 10.0, "T1 threshold junction length")
     # --- motility ---
-    f_p: float = _f(2.0, "uN", 0.0, 100.0, "protrusion force per unattached wound vertex")
+    f_p: float = _f(2.0, "uN", 0.0, 100.0, "protrusion force per unattached wound vertex; "
+                    "'calibrated' = F_P_CALIBRATED (C03)")
     v0: float = _f(10.0, "um hr^-1", 0.0, 200.0, "bulk self-propulsion speed")
     D_r: float = _f(5.0, "hr^-1", 0.0, 1000.0, "rotational diffusion of bulk polarity")
     wound_self_propulsion: bool = _f(False, "-", doc="wound cells add mu v0 v_hat (A12 variant)",
@@ -204,6 +213,8 @@ def _coerce(key: str, value: Any):
     """Turn strings from the command line into the field's type."""
     info = FIELD_INFO[key]
     default = info["default"]
+    if isinstance(value, str) and value.strip() in NAMED_VALUES.get(key, {}):
+        return NAMED_VALUES[key][value.strip()]
     if isinstance(value, str):
         s = value.strip()
         if isinstance(default, bool):

@@ -29,6 +29,7 @@ from .integrate import (QuasiStaticSubstrate, euler_move, explicit_bond_forces,
 from .motility import (active_forces, purse_string_edges, segment_curvatures,
                        update_modes_curvature, update_modes_stochastic, wound_segments)
 from .params import Params
+from .rng import STREAM_BIND, STREAM_POLARITY, STREAM_SWITCH, STREAM_UNBIND, normals, uniforms
 from .state import SimState
 from .substrate import boundary_nodes, lattice_springs, make_lattice, spring_forces
 from .tissue import make_wounded_tissue
@@ -84,6 +85,7 @@ class Simulation:
         # that share a seed share their initial tissue (common random numbers, A46)
         self.rng_tissue = np.random.default_rng([self.seed, 0])
         self.rng = np.random.default_rng([self.seed, 1])
+        self.dyn_seed = int(self.rng.integers(0, 2**63 - 1))  # key of the counter-based draws
         t0 = _time.perf_counter()
         if state is None:
             state, self.tissue_diag = make_wounded_tissue(p, self.rng_tissue, ip)
@@ -141,9 +143,10 @@ class Simulation:
     def step(self) -> None:
         st, p, ip, rng = self.st, self.p, self.ip, self.rng
         n = st.n_vert
-        # 1. adhesions
-        u_off = rng.random(n)
-        u_on = rng.random(n)
+        # 1. adhesions (draws keyed on persistent vertex ids: see woundheal.rng)
+        ids = np.where(st.alive[:n], st.vid[:n], -1)
+        u_off = uniforms(self.dyn_seed, STREAM_UNBIND, st.step, ids)
+        u_on = uniforms(self.dyn_seed, STREAM_BIND, st.step, ids)
         lat = st.lattice
         update_adhesions(st.alive, n, st.x, st.y, st.rx, st.ry, st.bound, st.node, st.l0,
                          st.bond_fx, st.bond_fy, u_off, u_on, self.p_off, self.p_on,
@@ -171,7 +174,7 @@ class Simulation:
         # 4. modes
         seg_cell, seg_start, seg_len, wlen = wound_segments(st.cells, st.cell_n, edge_flag, st.x, st.y)
         on_wound = wlen > 0
-        u_mode = rng.random(st.n_cells)
+        u_mode = uniforms(self.dyn_seed, STREAM_SWITCH, st.step, np.arange(st.n_cells))
         if p.switching == "stochastic":
             update_modes_stochastic(st.mode, on_wound, self.p_switch, u_mode)
         else:
@@ -207,7 +210,8 @@ class Simulation:
                 f"{p.dt * ip['max_step_displacement'] / dmax:.3g} s.")
         # 6. polarity diffusion
         if ip["D_r"] > 0:
-            st.theta += math.sqrt(2.0 * ip["D_r"] * ip["dt"]) * rng.standard_normal(st.n_cells)
+            st.theta += math.sqrt(2.0 * ip["D_r"] * ip["dt"]) * normals(self.dyn_seed, STREAM_POLARITY,
+                                                                         st.step, st.n_cells)
         st.t += ip["dt"]
         st.step += 1
 
