@@ -23,7 +23,7 @@ from numba import njit
 from . import topology
 from .adhesion import bind_all, step_probability, update_adhesions
 from .energy import cell_forces, purse_string_forces
-from .geometry import cell_geometry
+from .geometry import cell_geometry, cell_is_simple
 from .integrate import (QuasiStaticSubstrate, euler_move, explicit_bond_forces,
                         rigid_bond_move_given_nodes, rigid_bond_step)
 from .motility import (active_forces, purse_string_edges, segment_curvatures,
@@ -52,6 +52,14 @@ def _loops_signed_area(lv, lid, x, y):
         v = lv[nxt]
         a2 += x[u] * y[v] - x[v] * y[u]
     return 0.5 * a2
+
+
+@njit(cache=True)
+def _first_folded_cell(cells, cell_n, x, y):
+    for i in range(cell_n.shape[0]):
+        if not cell_is_simple(cells, cell_n, x, y, i):
+            return i
+    return -1
 
 
 class SimulationError(RuntimeError):
@@ -215,6 +223,17 @@ class Simulation:
         st.t += ip["dt"]
         st.step += 1
 
+    def check_cells(self) -> None:
+        """Every cell must still be a simple polygon: a folded cell stops the run (checked every
+        frame; O(cells x vertices^2), about 1 ms)."""
+        st = self.st
+        bad = _first_folded_cell(st.cells, st.cell_n, st.x, st.y)
+        if bad >= 0:
+            raise self._error(
+                f"cell {bad} folded (its polygon crosses itself)",
+                "This happens in fluid tissues (p0 above about 3.7), where the negative line "
+                "tension buckles the refined edges; see docs/model.md (open items).")
+
     def forces(self, bs, seg):
         """Non-bond forces on vertices (cells, purse-string, activity) and spring forces on nodes."""
         st, p, ip = self.st, self.p, self.ip
@@ -274,6 +293,8 @@ class Simulation:
             recorder.record(self)
         for s in range(n_max):
             self.step()
+            if self.st.step % p.frame_interval == 0:
+                self.check_cells()
             A = self.wound_area(self.bs)
             n_wound_v = int(np.sum(self.bs[1][:self.st.n_vert] == 1))
             if math.isnan(t5) and A <= 0.05 * A0w:

@@ -30,6 +30,9 @@ from . import topology
 __all__ = ["wound_radius_at", "wound_curve", "voronoi_tissue", "make_wounded_tissue", "TissueError"]
 
 
+P0_BUILD_MAX_SHAPE = 3.7  # largest p0 at which the initial tissue is relaxed (see make_wounded_tissue)
+
+
 class TissueError(RuntimeError):
     """The initial tissue could not be built with the requested parameters."""
 
@@ -302,7 +305,13 @@ def make_wounded_tissue(params, rng: np.random.Generator, ip=None) -> tuple[SimS
 
     Returns the state and a dict of diagnostics (cells removed, relaxation residual)."""
     p = params
-    ip = ip or p.internal()
+    ip = dict(ip or p.internal())
+    # Above p0 ~ 3.7 the perimeter term pulls every edge longer (negative line tension): the
+    # refined edges then buckle and, with nothing to stop them, fold their cells during the
+    # relaxation. Such tissues are built at p0 = 3.7 and take their own P0 from t = 0 on.
+    P0_build = min(p.P0, P0_BUILD_MAX_SHAPE * math.sqrt(p.A0))
+    ip["P0"] = P0_build
+    ip["gamma"] = -2.0 * p.Gamma * P0_build
     shape = p.shape if not (p.shape == "ellipse" and p.AR == 1.0) else "circle"
     R, AR, eps = p.R, p.AR, p.flower_eps
     cx_, cy_ = wound_curve(shape, R, AR, eps)
@@ -362,7 +371,7 @@ def make_wounded_tissue(params, rng: np.random.Generator, ip=None) -> tuple[SimS
         check_mesh(st.cells, st.cell_n, st.x, st.y, st.alive[:st.capacity], "after wounding")
     except MeshError as e:
         raise TissueError(str(e)) from None
-    diag = dict(n_initial_cells=n_total, n_removed_wound=n_removed_wound,
+    diag = dict(n_initial_cells=n_total, n_removed_wound=n_removed_wound, build_P0=P0_build,
                 prewound_residual_force=pre_resid, relax_residual_force=resid, relax_iterations=n_it)
     return st, diag
 

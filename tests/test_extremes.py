@@ -1,0 +1,46 @@
+"""The grid corners of issue 2 run without error over a short window: no NaN, no inverted or
+folded cell, finite energies (full runs to closure or the time cap are in the benchmarks)."""
+import numpy as np
+import pytest
+
+import woundheal
+from woundheal import Params
+from woundheal.mesh import check_mesh
+from woundheal.simulation import Simulation, SimulationError
+
+CORNERS = {
+    "crawl": dict(k_p=0.0), "purse_string": dict(k_p=1000.0),
+    "soft_0.1kPa": dict(E_s=0.1), "stiff_64kPa": dict(E_s=64.0),
+    "solid_p0_2.6": dict(P0=26.0), "fluid_p0_4.6": dict(P0=46.0),
+    "ellipse_AR4": dict(shape="ellipse", AR=4.0), "flower_0.2": dict(shape="flower", flower_eps=0.2),
+    "catch_bond": dict(adhesion="catch"), "curvature_sensing": dict(switching="curvature", kappa_star=0.05),
+}
+
+
+KNOWN_FAILURES = {
+    "fluid_p0_4.6": "fluid tissues fold their cells: negative line tension buckles the refined "
+                    "edges (docs/model.md, open items)",
+}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", [pytest.param(n, marks=pytest.mark.xfail(
+    reason=KNOWN_FAILURES[n], strict=True, raises=SimulationError)) if n in KNOWN_FAILURES else n
+    for n in CORNERS])
+def test_corner_runs_cleanly(name):
+    p = Params(t_max=4.0, **CORNERS[name])
+    sim = Simulation(p, seed=1)
+    sim.run()
+    st = sim.st
+    check_mesh(st.cells, st.cell_n, st.x, st.y, st.alive, f"corner {name}")
+    assert np.isfinite(st.x[:st.n_vert][st.alive[:st.n_vert]]).all()
+    assert sim.wound_area(sim.bs) > 0
+
+
+def test_passive_tissue_energy_does_not_increase():
+    """No activity (v0 = 0, no crawling, no cable), no kinetics: the over-damped dynamics can
+    only lower the tissue energy."""
+    ds = woundheal.simulate(Params(t_max=3.0, v0=0.0, f_p=0.0, gamma_ps=0.0, k_on=0.0, k_off=0.0,
+                                   output_geometry=False), seed=2)
+    e = ds.tissue_energy.values + ds.substrate_spring_energy.values
+    assert (np.diff(e) <= 1e-6 * abs(e[0])).all(), np.diff(e).max()
