@@ -43,7 +43,7 @@ class Recorder:
             "n_wound_loops", "purse_string_fraction", "n_wound_cells", "n_purse_string_cells",
             "tissue_energy", "purse_string_energy", "adhesion_energy", "substrate_spring_energy",
             "substrate_strain_energy", "t1_count", "bound_fraction", "mean_shape_index",
-            "sd_shape_index", "max_step_displacement")}
+            "sd_shape_index", "max_step_displacement", "n_folded_cells")}
         self.geom: list[dict] = []
         self.sub_t: list[float] = []
         self.sub_u: list[tuple] = []
@@ -122,6 +122,7 @@ class Recorder:
         s["mean_shape_index"].append(float(q.mean()))
         s["sd_shape_index"].append(float(q.std()))
         s["max_step_displacement"].append(float(sim.max_disp))
+        s["n_folded_cells"].append(sim.n_folded_cells())
         if p.output_geometry:
             live = np.flatnonzero(alive)
             remap = np.full(st.capacity, -1, np.int64)
@@ -156,7 +157,7 @@ class Recorder:
                      tissue_energy="nN um", purse_string_energy="nN um", adhesion_energy="nN um",
                      substrate_spring_energy="nN um", substrate_strain_energy="nN um",
                      t1_count="1", bound_fraction="1", mean_shape_index="1", sd_shape_index="1",
-                     max_step_displacement="um")
+                     max_step_displacement="um", n_folded_cells="1")
         long = dict(
             wound_area="total area of the wound loops", wound_perimeter="total wound perimeter",
             wound_centroid_x="wound area centroid c_w, x", wound_centroid_y="wound area centroid c_w, y",
@@ -168,6 +169,7 @@ class Recorder:
             t1_count="cumulative accepted T1 transitions", bound_fraction="fraction of vertices bound",
             mean_shape_index="mean P/sqrt(A)", sd_shape_index="SD of P/sqrt(A)",
             max_step_displacement="largest vertex displacement in the last step", step="step number",
+            n_folded_cells="cells whose polygon crosses itself (positive area)",
             time="time since wounding")
         data = {}
         for k, v in s.items():
