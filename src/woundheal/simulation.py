@@ -328,6 +328,8 @@ class Simulation:
                 break
         else:
             self.stop_reason = "t_max reached (censored)"
+            if recorder is not None and self.st.step % p.frame_interval != 0:
+                recorder.record(self)  # the last frame is at t_max, as the format promises
         self.closure_time = tc
         self.closure_time_5pct = t5
         return self

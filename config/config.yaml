@@ -1,0 +1,255 @@
+# woundheal pipeline configuration (read by the top-level Snakefile, validated against
+# workflow/schemas/config.schema.yaml; parameter names and values are further checked against
+# woundheal.Params, so a typo stops the workflow at parse time naming the key).
+#
+# Every simulated panel of the paper is a *sweep* of a figure: a grid of swept parameters (values
+# from the named grids of paper-spec.md section 0), parameters held for that sweep, a replicate
+# count and the scene outputs its observables need. Runs are deduplicated across all sweeps by
+# their canonical parameter set (woundheal.pipeline.run_id), so e.g. the default wound shared by
+# Fig 1G, 3A and 4C is simulated once, with the union of the outputs its users ask for and the
+# largest replicate count.
+#
+# Special sweep keys (not Params fields):
+#   mode: a label from `modes` below (C, PS, M, CS), expanded into its parameters
+#   p0:   target shape index; the run gets P0 = p0 * sqrt(A0) (spec A37)
+
+# paper: the grids and replicate counts of the spec; quick: reduced (minutes on 2 cores);
+# tiny: a smoke test (a handful of seconds-long runs per figure)
+scale: paper
+
+seeds:
+  base: 20240607        # all seeds derive from this (woundheal.pipeline.seed_for)
+  common: true          # common random numbers: replicate k has the same seed in every grid cell (A46)
+
+batch_size: 5           # replicates of one parameter point simulated in one job (one process)
+# a run the model cannot complete (SimulationError: a folded cell; TissueError: a wound that
+# cannot be cut): record it as failed (failed = 1 in the summaries, NaN closure time, drawn as
+# missing and marked "f") and go on, or stop the workflow
+on_simulation_error: record
+replicates_default: 5   # spec section 0: 5 where the paper gives no count
+
+# overrides of the Params defaults (paper Table 1) for every run; empty = the paper's values
+defaults: {}
+
+# what every run records unless one of its sweeps asks for more (merged per run: booleans OR,
+# intervals minimum). The substrate strain energy SE(t) is always computed (every frame).
+scene_defaults:
+  output_geometry: false
+  output_substrate: false
+  substrate_every: 10
+  strain_energy_every: 1
+  frame_interval: 10
+
+# time series kept in the per-run summaries, resampled every `series_dt` minutes
+series_dt: 0.6
+
+modes:
+  C: {k_p: 0.0}
+  PS: {k_p: 1000.0}
+  M: {k_p: 4.0}
+  # curvature sensing at kappa* = 0.05 /um (proposed): replace by the argmin of S7 Fig B once run (A18)
+  CS: {switching: curvature, kappa_star: 0.05}
+
+grids:
+  KP: [0.0, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 1000.0]
+  ES3: [0.1, 0.5, 1.0, 4.0, 16.0]
+  ES4: [0.5, 1.0, 2.0, 4.0, 8.0, 16.0]
+  RAD: [5.0, 10.0, 15.0, 20.0, 25.0, 30.0]
+  AR: [1.0, 1.5, 2.0, 3.0, 4.0]
+  P0S: [2.6, 3.0, 3.4, 3.6, 3.8, 4.2, 4.6]
+  V0S: [0.0, 5.0, 10.0, 15.0, 20.0, 30.0]
+  NCELL: [50, 75, 100, 125, 150, 200, 250]
+  RHO: [0.2, 0.4, 0.6, 0.8, 1.0, 1.2]
+  KOFF: [5.0, 10.0, 25.0, 50.0, 100.0, 250.0, 500.0]
+  GPS: [0.0, 75.0, 150.0, 300.0, 600.0, 1200.0]
+  FP: [0.5, 1.0, 2.0, 4.0, 8.0]
+  KSTAR: [-0.10, -0.05, 0.0, 0.025, 0.05, 0.075, 0.10, 0.15, 0.20]
+  SHAPES: [0.10, 0.15, 0.20]
+  MODES3: [C, PS, M]
+  MODES4: [C, PS, M, CS]
+  S9P0: [3.0, 3.2, 3.4, 3.6, 3.8, 4.0]
+
+# parameters that follow a swept value (RAD: N = 150 for R <= 15, 200 for 20-25, 250 for 30)
+linked:
+  R:
+    "20.0": {N: 200}
+    "25.0": {N: 200}
+    "30.0": {N: 250}
+
+figures:
+  fig1:
+    title: "Fig 1: mixed crawling and purse-string closure of a default wound"
+    sweeps:
+      G:          # main panel: log A(t), hue k_p; 10 replicates for C01/C02
+        grid: {k_p: [0.0, 4.0, 1000.0]}
+        replicates: 10
+      G_inset:    # PS coverage(t) over the whole k_p range
+        grid: {k_p: KP}
+      CF:         # snapshots, velocity and traction kymographs at k_p = 4 (C13-C16)
+        grid: {}
+        scene: {output_geometry: true, output_substrate: true, substrate_every: 1}
+  fig2:
+    title: "Fig 2: wound size and shape"
+    sweeps:
+      AB:         # closure time and <SE> over wound radius (N follows R, see `linked`)
+        grid: {R: RAD, k_p: KP}
+      CD:         # closure time and <SE> over aspect ratio at fixed area
+        grid: {AR: AR, k_p: KP}
+        held: {shape: ellipse}
+      E:          # concave shapes x mode, n = 5, SEM (stated)
+        grid: {flower_eps: SHAPES, mode: MODES4}
+        held: {shape: flower}
+      FG:         # curvature vs edge speed, outlines: right-most shape
+        grid: {mode: MODES4}
+        held: {shape: flower, flower_eps: 0.2}
+        scene: {output_geometry: true}
+  fig3:
+    title: "Fig 3: substrate rigidity"
+    sweeps:
+      AB:         # each cell = mean of 5 (stated); 3C uses k_p = 0, 4, 1000 of this grid
+        grid: {E_s: ES3, k_p: KP}
+      F:          # effective friction, n = 5, SD (stated); needs tractions under the edge cells
+        grid: {E_s: ES3, mode: MODES3}
+        scene: {output_geometry: true, output_substrate: true, substrate_every: 2}
+  fig4:
+    title: "Fig 4: tissue fluidity, guidance and T1 transitions"
+    sweeps:
+      CDE:        # guidance, T1 rate, closure time over (p0, k_p)
+        grid: {p0: P0S, k_p: KP}
+        scene: {output_geometry: true}
+      AB:         # theta distributions and velocity fields, pooled over 5
+        grid: {mode: MODES3}
+        scene: {output_geometry: true}
+  s2:
+    title: "S2 Fig: tractions, strain energy and force sensitivity"
+    sweeps:
+      AD:         # traction maps and kymographs for M, C and PS
+        grid: {mode: MODES3}
+        scene: {output_geometry: true, output_substrate: true, substrate_every: 1}
+      E:          # SE(t) per mode
+        grid: {mode: MODES3}
+      F_gamma_ps: # closure time against purse-string tension (SEM)
+        grid: {gamma_ps: GPS}
+      F_f_p:      # closure time against protrusion force (SEM)
+        grid: {f_p: FP}
+  s3:
+    title: "S3 Fig: adhesion orientation of leading-edge cells"
+    sweeps:
+      AE:
+        grid: {mode: MODES3}
+        scene: {output_geometry: true}
+  s4:
+    title: "S4 Fig: catch bonds and adhesion duty ratio"
+    sweeps:
+      BC:         # catch-bond (B) and constant (C) adhesions, 6 per point, SD (stated)
+        grid: {adhesion: [catch, constant], E_s: ES4, mode: MODES3}
+        replicates: 6
+      D:          # duty ratio k_on/(k_on + k_off) at k_on = 500
+        grid: {k_off: KOFF, mode: MODES3}
+  s5:
+    title: "S5 Fig: morphology of an elongated wound (AR = 4)"
+    sweeps:
+      AC:
+        grid: {mode: MODES3}
+        held: {shape: ellipse, AR: 4.0}
+        replicates: 1
+        scene: {output_geometry: true}
+  s6:
+    title: "S6 Fig: mean traction magnitude over the main sweeps"
+    sweeps:
+      A: {same_as: fig3/AB, scene: {output_substrate: true}}
+      B: {same_as: fig2/AB, scene: {output_substrate: true}}
+      C: {same_as: fig2/CD, scene: {output_substrate: true}}
+      D: {same_as: fig4/CDE, scene: {output_substrate: true}}
+  s7:
+    title: "S7 Fig: curvature-sensing threshold"
+    sweeps:
+      B:
+        grid: {kappa_star: KSTAR}
+        held: {switching: curvature, shape: flower, flower_eps: 0.2}
+      B_modes:    # the dashed C, PS and M lines on the same shape
+        grid: {mode: MODES3}
+        held: {shape: flower, flower_eps: 0.2}
+  s8:
+    title: "S8 Fig: internal motility v0"
+    sweeps:
+      AB:
+        grid: {v0: V0S, k_p: KP}
+      CD:
+        grid: {p0: P0S, v0: V0S}
+  s9:
+    title: "S9 Fig: tissue snapshots over p0"
+    sweeps:
+      A:
+        grid: {p0: S9P0}
+        replicates: 1
+        scene: {output_geometry: true}
+  s10:
+    title: "S10 Fig: T1 transitions on and off"
+    sweeps:
+      AF:
+        grid: {t1: [true, false]}
+        scene: {output_geometry: true}
+  s11:
+    title: "S11 Fig: strain energy against closure time, every sweep pooled"
+    sweeps:
+      fig2_AB: {same_as: fig2/AB}
+      fig2_CD: {same_as: fig2/CD}
+      fig3_AB: {same_as: fig3/AB}
+      fig4_CDE: {same_as: fig4/CDE}
+      s8_AB: {same_as: s8/AB}
+      s8_CD: {same_as: s8/CD}
+      s4_BC: {same_as: s4/BC}
+      s4_D: {same_as: s4/D}
+      s2_F_gamma_ps: {same_as: s2/F_gamma_ps}
+      s2_F_f_p: {same_as: s2/F_f_p}
+  s13:
+    title: "S13 Fig: velocity correlations"
+    sweeps:
+      AC:
+        grid: {mode: MODES3}
+        scene: {output_geometry: true}
+  s14:
+    title: "S14 Fig: finite-size checks"
+    sweeps:
+      A:
+        grid: {N: NCELL}
+      B:
+        grid: {rho: RHO}
+  s15:
+    title: "S15 Fig: traction methods compared"
+    sweeps:
+      AD:
+        grid: {}
+        replicates: 1
+        scene: {output_geometry: true, output_substrate: true, substrate_every: 1}
+
+scales:
+  quick:
+    # named grids replaced by a few values (C, M, PS for k_p; both ends elsewhere); literal
+    # lists are thinned to `thin` values (both ends and the middle); `keep_dims` never thinned
+    grids:
+      KP: [0.0, 4.0, 1000.0]
+      ES3: [0.5, 16.0]
+      ES4: [1.0, 16.0]
+      RAD: [10.0, 25.0]
+      AR: [1.0, 4.0]
+      P0S: [3.0, 4.2]
+      V0S: [0.0, 30.0]
+      NCELL: [50, 150]
+      RHO: [0.2, 1.2]
+      KOFF: [5.0, 500.0]
+      GPS: [0.0, 1200.0]
+      FP: [0.5, 8.0]
+      KSTAR: [-0.1, 0.05, 0.2]
+      SHAPES: [0.2]
+      S9P0: [3.0, 4.0]
+    thin: 3
+    keep_dims: [mode, adhesion, t1]
+    max_replicates: 2
+    held: {t_max: 10.0}   # never applied to a sweep's own swept keys
+  tiny:
+    thin: 2
+    keep_dims: [t1]
+    max_replicates: 1
+    held: {t_max: 3.0, relax_time: 2.0, N: 40}

@@ -1,0 +1,194 @@
+"""Shared drawing helpers: heat maps with a starred optimum per row, lines with error bars,
+time-series bands, labels in the paper's units and the mode colours of the paper's captions
+(crawling red, purse-string green, mixed black)."""
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+MODE_COLORS = {"C": "tab:red", "PS": "tab:green", "M": "black", "CS": "tab:blue"}
+MODE_NAMES = {"C": "crawling (C)", "PS": "purse-string (PS)", "M": "mixed (M)", "CS": "curvature sensing (CS)"}
+
+LABELS = {
+    "k_p": r"$k_p$ (hr$^{-1}$)",
+    "E_s": r"$E_s$ (kPa)",
+    "R": r"wound radius $R$ ($\mu$m)",
+    "AR": "aspect ratio",
+    "p0": r"target shape index $p_0$",
+    "v0": r"$v_0$ ($\mu$m hr$^{-1}$)",
+    "N": "cell count N",
+    "rho": r"node density ($\mu$m$^{-2}$)",
+    "k_off": r"$k_{off}$ (hr$^{-1}$)",
+    "gamma_ps": r"$\gamma_{ps}$ (nN)",
+    "f_p": r"$f_p$ ($\mu$N)",
+    "kappa_star": r"$\kappa^*$ ($\mu$m$^{-1}$)",
+    "flower_eps": r"concavity $\epsilon$",
+    "t": "time (min)",
+    "closure_time_capped": "closure time (min)",
+    "mean_strain_energy": r"$\langle SE \rangle$ (fJ)",
+    "guidance": "guidance G",
+    "t1_rate": r"T1 rate (hr$^{-1}$)",
+    "mean_traction_magnitude": r"mean $|T|$ (Pa)",
+    "mu_eff": r"$\mu_{eff}$ (nN hr $\mu$m$^{-1}$)",
+}
+
+#: closure time with censored runs counted as t_max (spec A32: never silently dropped)
+TC = "closure_time_capped"
+
+
+def new_figure(nrows, ncols, w=4.0, h=3.4):
+    fig, axes = plt.subplots(nrows, ncols, figsize=(w * ncols, h * nrows), squeeze=False,
+                             layout="constrained")
+    return fig, axes
+
+
+def panel_label(ax, s):
+    ax.text(-0.14, 1.04, s, transform=ax.transAxes, fontsize=13, fontweight="bold", va="bottom")
+
+
+def unavailable(ax, what, why=""):
+    ax.set_axis_off()
+    ax.text(0.5, 0.5, f"{what}\nnot available" + (f":\n{why}" if why else ""), ha="center",
+            va="center", transform=ax.transAxes, fontsize=9, color="0.4", wrap=True)
+
+
+def has(ds, var) -> bool:
+    return ds is not None and var in ds and bool(np.isfinite(ds[var].values).any())
+
+
+def missing_reason(ds, var):
+    if ds is None:
+        return "sweep not in the summary"
+    if var not in ds:
+        return f"'{var}' not in the summary ({ds.attrs.get('summary_source', '')})"
+    return ds[var].attrs.get("missing", "all values NaN")
+
+
+def kp_label(v) -> str:
+    v = float(v)
+    if v == 0:
+        return "C"
+    if v >= 1000:
+        return "PS"
+    return f"{v:g}"
+
+
+def tick_label(dim, v) -> str:
+    if dim == "k_p":
+        return kp_label(v)
+    if isinstance(v, (float, np.floating)):
+        return f"{v:g}"
+    return str(v)
+
+
+def rep_mean(da):
+    return da.mean("replicate", skipna=True) if "replicate" in da.dims else da
+
+
+def rep_err(da, kind="sem"):
+    if "replicate" not in da.dims:
+        return da * 0
+    n = np.isfinite(da).sum("replicate")
+    sd = da.std("replicate", ddof=1, skipna=True) if da.sizes["replicate"] > 1 else da.isel(replicate=0) * 0
+    return sd / np.sqrt(np.maximum(n, 1)) if kind == "sem" else sd
+
+
+def heatmap(ax, ds, var, row, col, star=None, label=None, cmap="viridis", log=False, fmt="{:.0f}"):
+    """Replicate-mean heat map of ``var`` over (row, col); ``star='min'|'max'`` marks the
+    optimum along ``col`` in each row; cells with a censored run get a small 'c'."""
+    if not has(ds, var):
+        unavailable(ax, LABELS.get(var, var), missing_reason(ds, var))
+        return None
+    da = rep_mean(ds[var]).transpose(row, col)
+    z = da.values.astype(float)
+    norm = matplotlib.colors.LogNorm() if log and np.nanmin(z) > 0 else None
+    im = ax.imshow(z, origin="lower", aspect="auto", cmap=cmap, norm=norm)
+    ax.set_xticks(range(da.sizes[col]), [tick_label(col, v) for v in da[col].values])
+    ax.set_yticks(range(da.sizes[row]), [tick_label(row, v) for v in da[row].values])
+    ax.set_xlabel(LABELS.get(col, col))
+    ax.set_ylabel(LABELS.get(row, row))
+    cb = ax.figure.colorbar(im, ax=ax, shrink=0.9)
+    cb.set_label(label or LABELS.get(var, var))
+    finite = z[np.isfinite(z)]
+    mid = np.nanmedian(finite) if finite.size else 0
+    for i in range(z.shape[0]):
+        for j in range(z.shape[1]):
+            if np.isfinite(z[i, j]) and z.shape[1] <= 10:
+                ax.text(j, i, fmt.format(z[i, j]), ha="center", va="center", fontsize=6,
+                        color="w" if z[i, j] < mid else "k")
+    if star:  # in the cell's upper-left corner, clear of its number
+        for i in range(z.shape[0]):
+            r = z[i]
+            if np.isfinite(r).any():
+                j = int(np.nanargmin(r) if star == "min" else np.nanargmax(r))
+                ax.plot(j - 0.28, i + 0.22, marker="*", ms=10, mec="k", mfc="gold", ls="none")
+    if "failed" in ds:  # runs the model could not complete: excluded from the mean, marked "f"
+        fl = ds["failed"].fillna(0) > 0
+        fl = fl.any([d for d in fl.dims if d not in (row, col)]).transpose(row, col)
+        for i, j in zip(*np.nonzero(np.asarray(fl.values))):
+            ax.text(j - 0.45, i - 0.45, "f", ha="left", va="bottom", fontsize=6, color="m")
+    if var == TC and "censored" in ds:
+        cen = ds["censored"].transpose(row, col, ...)
+        c = (cen.fillna(0) > 0).any([d for d in cen.dims if d not in (row, col)]) if cen.ndim > 2 else cen > 0
+        for i, j in zip(*np.nonzero(np.asarray(c.values))):
+            ax.text(j + 0.45, i - 0.45, "c", ha="right", va="bottom", fontsize=6, color="r")
+    return im
+
+
+def lines(ax, ds, var, x, hue=None, err="sem", colors=None, labels=None, logy=False, marker="o",
+          xlabel=None, ylabel=None):
+    """Replicate mean +- SEM (or SD) of ``var`` against ``x``, one line per ``hue`` value."""
+    if not has(ds, var):
+        unavailable(ax, LABELS.get(var, var), missing_reason(ds, var))
+        return
+    da = ds[var]
+    m, e = rep_mean(da), rep_err(da, err)
+    hues = list(m[hue].values) if hue else [None]
+    cmap = plt.get_cmap("viridis")
+    for i, h in enumerate(hues):
+        mm = m.sel({hue: h}) if hue else m
+        ee = e.sel({hue: h}) if hue else e
+        c = (colors or {}).get(h if not isinstance(h, np.generic) else h.item()) if colors else None
+        if c is None and hue:
+            c = cmap(i / max(1, len(hues) - 1))
+        lab = (labels or {}).get(h, None) if labels else (tick_label(hue, h) if hue else None)
+        ax.errorbar(mm[x].values, mm.values, yerr=ee.values, color=c, marker=marker, ms=4,
+                    capsize=2, label=lab)
+        if "failed" in ds:  # points with runs the model could not complete (mean over the rest)
+            fl = ds["failed"].sel({hue: h}) if hue else ds["failed"]
+            fl = (fl.fillna(0) > 0).any([d for d in fl.dims if d != x])
+            for xv, yv, bad in zip(mm[x].values, mm.values, np.asarray(fl.values)):
+                if bad:
+                    ax.annotate("f", (xv, yv), textcoords="offset points", xytext=(3, 3),
+                                fontsize=6, color="m")
+    ax.set_xlabel(xlabel or LABELS.get(x, x))
+    ax.set_ylabel(ylabel or LABELS.get(var, var))
+    if logy:
+        ax.set_yscale("log")
+    if hue:
+        ax.legend(fontsize=7, title=LABELS.get(hue, hue) if hue != "mode" else None, title_fontsize=7)
+
+
+def series_band(ax, da, color, label, err="sd", logy=False):
+    """Mean over replicates of a time series (dimension ``t``) with a +-1 SD band."""
+    m = rep_mean(da)
+    sd = rep_err(da, err)
+    t = da["t"].values
+    ok = np.isfinite(m.values)
+    if not ok.any():
+        return
+    ax.plot(t[ok], m.values[ok], color=color, label=label)
+    lo, hi = (m - sd).values[ok], (m + sd).values[ok]
+    if logy:
+        lo = np.where(lo > 0, lo, m.values[ok] * 0.5)
+    ax.fill_between(t[ok], lo, hi, color=color, alpha=0.2, lw=0)
+    if logy:
+        ax.set_yscale("log")
+
+
+def mode_of_kp(v):
+    v = float(v)
+    return "C" if v == 0 else "PS" if v >= 1000 else "M" if v == 4 else None

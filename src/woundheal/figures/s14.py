@@ -1,0 +1,14 @@
+"""S14 Fig: closure time against the cell count N (A, k_p = 4, R = 15 um) and the substrate
+node density (B); mean +- SEM over replicates."""
+from __future__ import annotations
+
+from ._common import TC, lines, new_figure, panel_label
+
+
+def plot(summary, runs=None):
+    fig, axes = new_figure(1, 2, w=4.2)
+    panel_label(axes[0, 0], "A")
+    lines(axes[0, 0], summary.get("A"), TC, "N")
+    panel_label(axes[0, 1], "B")
+    lines(axes[0, 1], summary.get("B"), TC, "rho")
+    return fig

@@ -1,0 +1,42 @@
+"""`snakemake -n` of the full paper-scale DAG lists the runs the run table expects."""
+import re
+
+from woundheal import pipeline
+
+from .conftest import snakemake, workdir_with_config
+
+
+def job_stats(text):
+    """{rule: count} from Snakemake's 'Job stats' table."""
+    block = text[text.index("Job stats:"):]
+    stats = {}
+    for line in block.splitlines()[3:]:
+        m = re.match(r"^(\S+)\s+(\d+)$", line.strip())
+        if not m:
+            break
+        stats[m.group(1)] = int(m.group(2))
+    return stats
+
+
+def runs_in(stats):
+    n = 0
+    for rule, count in stats.items():
+        m = re.match(r"simulate_rep(\d+)_(\d+)$", rule)
+        if m:
+            n += count * (int(m.group(2)) - int(m.group(1)) + 1)
+    return n
+
+
+def test_paper_dag_dry_run(tmp_path, config):
+    wd = workdir_with_config(tmp_path)
+    r = snakemake(wd, "-n", timeout=600)
+    stats = job_stats(r.stdout)
+    table = pipeline.run_table(config)
+    n_runs = runs_in(stats)
+    print(f"\nsnakemake -n (paper scale): {stats.get('total')} jobs, {n_runs} simulation runs in "
+          f"{sum(c for k, c in stats.items() if k.startswith('simulate_'))} simulation jobs, "
+          f"{stats.get('summarize_point')} point summaries")
+    assert n_runs == table.n_replicates.sum() == 1615
+    assert stats["summarize_point"] == len(table)
+    assert stats["summarize_figure"] == len(pipeline.figure_names(config))
+    assert "all" in stats and "run_index" in stats

@@ -1,0 +1,84 @@
+"""Every implemented figure module renders from a synthetic summary shaped like the paper-scale
+grids (no simulation), and from a summary lacking the observables (placeholders, no crash)."""
+import numpy as np
+import pytest
+import xarray as xr
+
+from woundheal import figures, pipeline
+
+SCALARS = ("closure_time_capped", "mean_strain_energy", "guidance", "t1_rate", "mu_eff",
+           "mean_traction_magnitude")
+
+
+def synthetic_summary(config, figure, reps=3, seed=0, with_values=True):
+    rng = np.random.default_rng(seed)
+    out = {}
+    for name, sw in pipeline.sweeps_of(config, figure).items():
+        coords = {d: pipeline._coerce_dim(v) for d, v in sw["grid"].items()}
+        coords["replicate"] = np.arange(reps)
+        shape = tuple(len(v) for v in coords.values())
+        dims = list(coords)
+        t = np.arange(0, 60.1, 0.6)
+        data = {}
+        if with_values:
+            for v in SCALARS:
+                data[v] = (dims, rng.uniform(20, 80, shape))
+            data["censored"] = (dims, (rng.random(shape) < 0.05).astype(int))
+            decay = np.exp(-t[None, :] / rng.uniform(10, 30, (int(np.prod(shape)), 1)))
+            for v in pipeline.SERIES:
+                data[v] = (dims + ["t"], decay.reshape(shape + (t.size,)))
+        else:
+            data["closure_time"] = (dims, np.full(shape, np.nan))
+        data["run_id"] = (dims[:-1], np.full(shape[:-1], "r0000000000"))
+        out[name] = xr.Dataset(data, coords=dict(coords, t=t))
+    return out
+
+
+@pytest.fixture(scope="module")
+def quick(config):
+    return dict(config, scale="quick")
+
+
+@pytest.mark.parametrize("figure", figures.IMPLEMENTED)
+def test_figure_renders(quick, figure, tmp_path):
+    summ = synthetic_summary(quick, figure)
+    pipeline.write_summary(summ, tmp_path / "summary.nc")
+    back = pipeline.read_summary(tmp_path / "summary.nc")
+    assert set(back) == set(summ)
+    pdf = tmp_path / f"{figure}.pdf" if figure == "fig3" else None
+    pipeline.render_figure(figure, back, tmp_path / f"{figure}.png", pdf, dpi=60)
+    assert (tmp_path / f"{figure}.png").stat().st_size > 5_000
+    if pdf:
+        assert pdf.stat().st_size > 1_000
+
+
+def test_paper_scale_heat_maps_render(config, tmp_path):
+    pipeline.render_figure("fig4", synthetic_summary(config, "fig4"), tmp_path / "fig4.png", dpi=60)
+
+
+@pytest.mark.parametrize("figure", ["fig1", "fig3", "s4", "s11"])
+def test_figure_without_observables_draws_placeholders(quick, figure, tmp_path):
+    summ = synthetic_summary(quick, figure, with_values=False)
+    pipeline.render_figure(figure, summ, tmp_path / "x.png", dpi=40)
+    assert (tmp_path / "x.png").exists()
+
+
+def test_heatmap_star_marks_the_row_minimum():
+    import matplotlib.pyplot as plt
+
+    from woundheal.figures._common import heatmap
+
+    ds = xr.Dataset({"closure_time_capped": (("E_s", "k_p", "replicate"),
+                                             np.array([[[3.0], [1.0], [2.0]], [[1.0], [5.0], [6.0]]]))},
+                    coords=dict(E_s=[1.0, 4.0], k_p=[0.0, 4.0, 1000.0], replicate=[0]))
+    fig, ax = plt.subplots()
+    heatmap(ax, ds, "closure_time_capped", "E_s", "k_p", star="min")
+    stars = [(round(l.get_xdata()[0]), round(l.get_ydata()[0])) for l in ax.lines if l.get_marker() == "*"]
+    assert stars == [(1, 0), (0, 1)]
+    assert [t.get_text() for t in ax.get_xticklabels()] == ["C", "4", "PS"]
+    plt.close(fig)
+
+
+def test_unimplemented_figure_says_so():
+    with pytest.raises(NotImplementedError, match="s13"):
+        figures.plot("s13", {})

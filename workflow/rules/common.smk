@@ -1,0 +1,55 @@
+# Configuration checks and the run table, built once at parse time (kept light: a dry run of the
+# paper-scale DAG parses in a few seconds). Everything here is woundheal.pipeline.
+import json
+
+from snakemake.utils import validate
+
+from woundheal import pipeline
+from woundheal.figures import IMPLEMENTED
+
+validate(config, schema="../schemas/config.schema.yaml")
+try:
+    pipeline.check_config(config)
+except pipeline.ConfigError as e:
+    raise WorkflowError(f"config: {e}")
+
+FIGURES = pipeline.figure_names(config)
+GRIDS = {f: pipeline.expand_grid(config, f) for f in FIGURES}
+RUNS = pipeline.run_table(config)
+RUN = {r.run_id: r._asdict() for r in RUNS.itertuples(index=False)}
+BATCH = int(config.get("batch_size", 5))
+SEEDS = config["seeds"]
+SERIES_DT = float(config.get("series_dt", 0.6))
+
+# replicate chunks: one simulation job per (point, chunk); a rule per distinct chunk
+CHUNKS = {}
+for _rid, _row in RUN.items():
+    for _c in pipeline.replicate_chunks(_row["n_replicates"], BATCH):
+        CHUNKS.setdefault(_c, []).append(_rid)
+
+
+wildcard_constraints:
+    run_id=r"r[0-9a-f]{10}",
+    figure="|".join(FIGURES),
+
+
+def run_files(run_id):
+    n = RUN[run_id]["n_replicates"]
+    return [f"results/runs/{run_id}/rep{k}.nc" for k in range(n)]
+
+
+def figure_rows(figure):
+    """The figure's table (JSON-safe records) for summarize_figure."""
+    df = GRIDS[figure].drop(columns=["params", "scene"])
+    return json.loads(df.to_json(orient="records"))
+
+
+def figure_points(figure):
+    return list(dict.fromkeys(GRIDS[figure]["run_id"]))
+
+
+def figure_targets(figure):
+    """PNG + PDF for figures with a module, otherwise the summary only (see docs/pipeline.md)."""
+    if figure in IMPLEMENTED:
+        return [f"results/{figure}/{figure}.png", f"results/{figure}/{figure}.pdf"]
+    return [f"results/{figure}/summary.nc"]
