@@ -22,7 +22,7 @@ from scipy.spatial import Voronoi
 
 from .energy import cell_energy, cell_forces
 from .geometry import cell_geometry
-from .mesh import MeshError, check_mesh
+from .mesh import MeshError, check_mesh  # noqa: F401  (re-exported for callers)
 from .motility import BULK
 from .state import SimState
 from . import topology
@@ -266,22 +266,6 @@ def _mesh_cell_simple(st, i) -> bool:
     from .geometry import cell_is_simple
 
     return bool(cell_is_simple(st.cells, st.cell_n, st.x, st.y, i))
-
-
-def _mesh_ok(st) -> bool:
-    try:
-        check_mesh(st.cells, st.cell_n, st.x, st.y, st.alive[:st.capacity])
-    except MeshError:
-        return False
-    return True
-
-
-def _constrain_free(st, wound):
-    _project(st, wound)
-    bs = topology.boundary(st)
-    free = st.alive[:st.n_vert].copy()
-    free[bs[1][:st.n_vert] == 1] = False
-    return free
 
 
 def _project(st, wound):
