@@ -16,6 +16,8 @@ import math
 import numpy as np
 from numba import njit
 
+from .geometry import cell_geometry
+
 __all__ = ["cell_energy", "cell_forces", "purse_string_energy", "purse_string_forces",
            "tissue_energy"]
 
@@ -23,44 +25,15 @@ __all__ = ["cell_energy", "cell_forces", "purse_string_energy", "purse_string_fo
 @njit(cache=True)
 def cell_energy(cells, cell_n, x, y, K, A0, Gamma, gamma):
     """Total Eq. 1 energy sum_i K (A_i - A0)^2 + Gamma P_i^2 + gamma P_i (nN um)."""
-    e = 0.0
-    for i in range(cell_n.shape[0]):
-        n = cell_n[i]
-        if n == 0:
-            continue
-        a2 = 0.0
-        per = 0.0
-        for k in range(n):
-            u = cells[i, k]
-            v = cells[i, (k + 1) % n]
-            a2 += x[u] * y[v] - x[v] * y[u]
-            dx = x[v] - x[u]
-            dy = y[v] - y[u]
-            per += math.sqrt(dx * dx + dy * dy)
-        A = 0.5 * a2
-        e += K * (A - A0) ** 2 + Gamma * per * per + gamma * per
-    return e
+    A, P, _, _ = cell_geometry(cells, cell_n, x, y)
+    return np.sum(K * (A - A0) ** 2 + Gamma * P * P + gamma * P)
 
 
 @njit(cache=True)
 def tissue_energy(cells, cell_n, x, y, K, A0, Gamma, P0):
     """sum_i K (A_i - A0)^2 + Gamma (P_i - P0)^2 (nN um; A40)."""
-    e = 0.0
-    for i in range(cell_n.shape[0]):
-        n = cell_n[i]
-        if n == 0:
-            continue
-        a2 = 0.0
-        per = 0.0
-        for k in range(n):
-            u = cells[i, k]
-            v = cells[i, (k + 1) % n]
-            a2 += x[u] * y[v] - x[v] * y[u]
-            dx = x[v] - x[u]
-            dy = y[v] - y[u]
-            per += math.sqrt(dx * dx + dy * dy)
-        e += K * (0.5 * a2 - A0) ** 2 + Gamma * (per - P0) ** 2
-    return e
+    A, P, _, _ = cell_geometry(cells, cell_n, x, y)
+    return np.sum(K * (A - A0) ** 2 + Gamma * (P - P0) ** 2)
 
 
 @njit(cache=True)

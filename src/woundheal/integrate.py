@@ -52,31 +52,7 @@ def rigid_bond_step(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, fnx, f
     m22 = np.full(nn, mu_s)
     b1 = fnx.copy()
     b2 = fny.copy()
-    nxv = np.zeros(n_vert)
-    nyv = np.zeros(n_vert)
-    for v in range(n_vert):
-        if not alive[v] or bound[v] == 0:
-            continue
-        j = node[v]
-        if l0[v] > L0_PIN:
-            dx = x[v] - rx[j]
-            dy = y[v] - ry[j]
-            d = math.sqrt(dx * dx + dy * dy)
-            nx_ = dx / d
-            ny_ = dy / d
-            nxv[v] = nx_
-            nyv[v] = ny_
-            fn = fx[v] * nx_ + fy[v] * ny_
-            m11[j] += mu * nx_ * nx_
-            m12[j] += mu * nx_ * ny_
-            m22[j] += mu * ny_ * ny_
-            b1[j] += fn * nx_
-            b2[j] += fn * ny_
-        else:
-            m11[j] += mu
-            m22[j] += mu
-            b1[j] += fx[v]
-            b2[j] += fy[v]
+    _blocks(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, mu, m11, m12, m22, b1, b2)
     Vx = np.zeros(nn)
     Vy = np.zeros(nn)
     if substrate_moves:
@@ -88,55 +64,8 @@ def rigid_bond_step(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, fnx, f
                 continue
             Vx[j] = (m22[j] * b1[j] - m12[j] * b2[j]) / det
             Vy[j] = (m11[j] * b2[j] - m12[j] * b1[j]) / det
-    dmax = 0.0
-    for v in range(n_vert):
-        if not alive[v]:
-            continue
-        if bound[v] == 0:
-            vx = fx[v] / mu
-            vy = fy[v] / mu
-        else:
-            j = node[v]
-            if l0[v] > L0_PIN:
-                nx_ = nxv[v]
-                ny_ = nyv[v]
-                vn = Vx[j] * nx_ + Vy[j] * ny_
-                fn = fx[v] * nx_ + fy[v] * ny_
-                vx = vn * nx_ + (fx[v] - fn * nx_) / mu
-                vy = vn * ny_ + (fy[v] - fn * ny_) / mu
-                # force on the node: P (F - mu V)
-                bn = fn - mu * vn
-                bond_fx[v] = bn * nx_
-                bond_fy[v] = bn * ny_
-            else:
-                vx = Vx[j]
-                vy = Vy[j]
-                bond_fx[v] = fx[v] - mu * Vx[j]
-                bond_fy[v] = fy[v] - mu * Vy[j]
-        x[v] += vx * dt
-        y[v] += vy * dt
-        dd = math.sqrt(vx * vx + vy * vy) * dt
-        if dd > dmax or dd != dd:
-            dmax = dd if dd == dd else np.inf
-    for j in range(nn):
-        rx[j] += Vx[j] * dt
-        ry[j] += Vy[j] * dt
-    # project bound vertices back onto their rods (second-order drift of the pivot)
-    for v in range(n_vert):
-        if not alive[v] or bound[v] == 0:
-            continue
-        j = node[v]
-        if l0[v] > L0_PIN:
-            dx = x[v] - rx[j]
-            dy = y[v] - ry[j]
-            d = math.sqrt(dx * dx + dy * dy)
-            if d > 0.0:
-                x[v] = rx[j] + l0[v] * dx / d
-                y[v] = ry[j] + l0[v] * dy / d
-        else:
-            x[v] = rx[j]
-            y[v] = ry[j]
-    return dmax
+    return rigid_bond_move_given_nodes(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, Vx,
+                                       Vy, mu, dt, bond_fx, bond_fy)
 
 
 @njit(cache=True)
@@ -259,9 +188,10 @@ class QuasiStaticSubstrate:
 @njit(cache=True)
 def rigid_bond_move_given_nodes(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, Vx, Vy, mu,
                                 dt, bond_fx, bond_fy):
-    """Vertex update of the rigid-bond scheme for given node velocities (quasi-static case);
-    moves nodes and vertices and projects bound vertices onto their rods. Returns the largest
-    vertex displacement (um)."""
+    """Vertex update of the rigid-bond scheme for given node velocities (shared by the elastic
+    and quasi-static substrates): bound vertices take P V + (I - P) F / mu, unbound F / mu; the
+    bond force on the node P (F - mu V) is recorded; nodes and vertices move and bound vertices
+    are projected back onto their rods. Returns the largest vertex displacement (um)."""
     dmax = 0.0
     for v in range(n_vert):
         if not alive[v]:

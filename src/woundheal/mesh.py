@@ -27,15 +27,7 @@ class MeshError(RuntimeError):
 @njit(cache=True)
 def build_adjacency(cells, cell_n, n_vert):
     """Vertex -> cells table ``vc (n_vert, MAXVC)`` and counts ``vcn``; vcn > MAXVC flags corruption."""
-    vc = np.full((n_vert, MAXVC), -1, np.int64)
-    vcn = np.zeros(n_vert, np.int64)
-    for i in range(cell_n.shape[0]):
-        for k in range(cell_n[i]):
-            v = cells[i, k]
-            c = vcn[v]
-            if c < MAXVC:
-                vc[v, c] = i
-            vcn[v] = c + 1
+    vc, _, vcn = _slot_table(cells, cell_n, n_vert)
     return vc, vcn
 
 

@@ -18,7 +18,7 @@ import math
 import numpy as np
 from numba import njit
 
-from .geometry import polygon_is_simple, polygon_signed_area
+from .geometry import cell_is_simple
 from .mesh import MAXVC, find_pos
 
 __all__ = ["subdivide_edges", "merge_vertices", "t1_transitions", "T1_INTERNAL", "T1_WOUND_REMOVAL",
@@ -250,17 +250,6 @@ def _cells_energy(cells, cell_n, vc, vcn, x, y, ids, n_ids, mode, K, A0, Gamma, 
 
 
 @njit(cache=True)
-def _cell_ok(cells, cell_n, x, y, i):
-    n = cell_n[i]
-    px = np.empty(n)
-    py = np.empty(n)
-    for k in range(n):
-        px[k] = x[cells[i, k]]
-        py[k] = y[cells[i, k]]
-    return polygon_signed_area(px, py) > 0.0 and polygon_is_simple(px, py)
-
-
-@njit(cache=True)
 def t1_transitions(cells, cell_n, vc, vcn, x, y, alive, bound, node, n_vert, L_star, v_flag,
                    edge_flag, mode, K, A0, Gamma, gamma, gamma_ps, ev_u, ev_v, ev_kind, ev_cells,
                    force_accept=False, L_new_min=0.0, L_force=0.0):
@@ -385,7 +374,7 @@ def t1_transitions(cells, cell_n, vc, vcn, x, y, alive, bound, node, n_vert, L_s
         ok = True
         for q in range(4):
             c = ids[q]
-            if c >= 0 and not _cell_ok(cells, cell_n, x, y, c):
+            if c >= 0 and not cell_is_simple(cells, cell_n, x, y, c):
                 ok = False
         e_after = 1e300
         if ok:
