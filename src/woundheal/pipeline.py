@@ -66,7 +66,7 @@ SERIES = {
 DEFAULT_SEED_BASE = 20240607
 _ID_SALT = "woundheal-run-v1"
 _SEED_SALT = "woundheal-seed-v1"
-SCALES = ("paper", "quick", "tiny")
+SCALES = ("paper", "quick", "tiny", "ci")
 
 
 class ConfigError(ValueError):
@@ -502,7 +502,7 @@ def _model_errors():
 
 def run_point(params_dict: Mapping, replicates: Iterable[int], out_paths: Iterable, seeds=None,
               log_path=None, seed_base: int = DEFAULT_SEED_BASE, common: bool = True,
-              on_error: str = "record") -> list[Path]:
+              on_error: str = "record", tissue_cache=None) -> list[Path]:
     """Simulate several replicates of one parameter point in this process, one netCDF each.
 
     ``params_dict``: Params overrides (scene switches included); ``replicates``: replicate
@@ -514,7 +514,9 @@ def run_point(params_dict: Mapping, replicates: Iterable[int], out_paths: Iterab
     ``on_error``: what a model failure of one replicate (``SimulationError``, ``TissueError``,
     ``MeshError``: a folded cell, a wound that cannot be cut) does: ``"record"`` writes
     :func:`failed_run` in its place and goes on; ``"stop"`` raises. Any other exception (a bug)
-    always raises."""
+    always raises. ``tissue_cache``: folder of cached initial tissues (``woundheal.tissue_cache``:
+    replicate k of every point that shares the tissue parameters starts from the same tissue, so
+    it is built once); None builds every tissue."""
     if on_error not in ("record", "stop"):
         raise ValueError(f"on_error must be 'record' or 'stop', got {on_error!r}")
     replicates, out_paths = list(replicates), [Path(p) for p in out_paths]
@@ -545,7 +547,7 @@ def run_point(params_dict: Mapping, replicates: Iterable[int], out_paths: Iterab
 
             log.info("rep %d (seed %d) -> %s", rep, seed, out)
             try:
-                ds = simulate(params, seed=seed, progress=progress)
+                ds = simulate(params, seed=seed, progress=progress, tissue_cache=tissue_cache)
             except _model_errors() as e:
                 log.error("run %s rep %d (seed %d) failed: %s: %s", rid, rep, seed, type(e).__name__, e)
                 if on_error == "stop":

@@ -33,6 +33,7 @@ from .rng import STREAM_BIND, STREAM_POLARITY, STREAM_SWITCH, STREAM_UNBIND, nor
 from .state import SimState
 from .substrate import boundary_nodes, lattice_springs, make_lattice, spring_forces
 from .tissue import make_wounded_tissue
+from .tissue_cache import cached_wounded_tissue
 
 __all__ = ["simulate", "SimulationError", "Simulation"]
 
@@ -94,7 +95,7 @@ class Simulation:
     parameters; ``step()`` advances by dt."""
 
     def __init__(self, params: Params | None = None, seed: int = 0, state: SimState | None = None,
-                 require_wound: bool = True):
+                 require_wound: bool = True, tissue_cache=None):
         self.p = p = params or Params()
         self.ip = ip = p.internal()
         self.seed = int(seed)
@@ -104,8 +105,10 @@ class Simulation:
         self.rng = np.random.default_rng([self.seed, 1])
         self.dyn_seed = int(self.rng.integers(0, 2**63 - 1))  # key of the counter-based draws
         t0 = _time.perf_counter()
+        self.tissue_cached = False
         if state is None:
-            state, self.tissue_diag = make_wounded_tissue(p, self.rng_tissue, ip)
+            state, self.tissue_diag, self.tissue_cached = cached_wounded_tissue(
+                p, self.seed, lambda: make_wounded_tissue(p, self.rng_tissue, ip), tissue_cache)
         else:
             self.tissue_diag = {}
         self.tissue_time = _time.perf_counter() - t0
@@ -335,15 +338,17 @@ class Simulation:
         return self
 
 
-def simulate(params: Params | None = None, seed: int = 0, progress=None):
+def simulate(params: Params | None = None, seed: int = 0, progress=None, tissue_cache=None):
     """Simulate one wound to closure; returns the trajectory ``xarray.Dataset``.
 
     ``progress(step, n_max, area_fraction)`` is called after every step when given.
+    ``tissue_cache``: a folder of initial tissues (``woundheal.tissue_cache``; bit-identical
+    results, 3-4 s saved per run that shares its tissue with an earlier one); None: build.
     """
     from .trajectory import Recorder
 
     t0 = _time.perf_counter()
-    sim = Simulation(params, seed)
+    sim = Simulation(params, seed, tissue_cache=tissue_cache)
     rec = Recorder(sim)
     sim.run(rec, progress)
     return rec.to_dataset(sim, wall_time=_time.perf_counter() - t0)

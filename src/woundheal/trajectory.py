@@ -257,6 +257,7 @@ class Recorder:
             params=p.to_json(), seed=int(sim.seed), woundheal_version=__version__,
             closed=int(sim.closed), censored=int(not sim.closed), stop_reason=sim.stop_reason,
             n_steps=int(st.step), wall_time_s=float(wall_time), tissue_time_s=float(sim.tissue_time),
+            tissue_from_cache=int(getattr(sim, "tissue_cached", False)),
             lattice_spacing=float(lat.a), lattice_nx=int(lat.nx), lattice_ny=int(lat.ny),
             lattice_x_min=float(lat.x_min), lattice_y_min=float(lat.y_min),
             n_cells=int(st.n_cells),
