@@ -44,3 +44,32 @@ def test_passive_tissue_energy_does_not_increase():
                                    output_geometry=False), seed=2)
     e = ds.tissue_energy.values + ds.substrate_spring_energy.values
     assert (np.diff(e) <= 1e-6 * abs(e[0])).all(), np.diff(e).max()
+
+
+# ---- past the edges: each failure mode is an explicit error with advice, never a silent answer
+SMALL = dict(N=30, R=5.0, relax_time=2.0, output_geometry=False)
+
+
+def test_explicit_bonds_with_too_few_substeps_are_refused_before_the_build():
+    with pytest.raises(SimulationError, match=r"set-up.*adhesion springs k_f = 4e\+05.*largest stable "
+                                              r"dt is 0\.9 s at explicit_substeps = 5; use explicit_substeps >= 21"):
+        Simulation(Params(integrator="explicit", explicit_substeps=5, **SMALL), seed=1)
+
+
+def test_the_explicit_bond_limit_is_the_real_one():
+    """Just inside the stated limit (30 sub-steps, dt_sub/limit = 0.71) the explicit scheme runs."""
+    ds = woundheal.simulate(Params(integrator="explicit", explicit_substeps=30, t_max=0.5, **SMALL), seed=1)
+    assert np.isfinite(ds.wound_area.values).all()
+
+
+def test_substrate_friction_too_small_for_dt_is_refused():
+    with pytest.raises(SimulationError, match=r"substrate springs.*largest stable dt is 0\.693 s; raise mu_s"):
+        Simulation(Params(mu_s=36.0, **SMALL), seed=1)
+    # the rigid substrate has no node dynamics, so the same friction is fine there
+    Simulation(Params(mu_s=36.0, substrate="rigid", **SMALL), seed=1)
+
+
+def test_a_step_too_large_for_the_protrusion_stops_with_the_dt_to_use():
+    with pytest.raises(SimulationError, match=r"moved .* um in one step.*dt = 72\.0 s is too large for "
+                                              r"these forces; try dt <= "):
+        woundheal.simulate(Params(dt=72.0, k_p=0.0, t_max=10.0, **SMALL), seed=1)

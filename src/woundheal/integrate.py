@@ -31,7 +31,7 @@ import math
 import numpy as np
 from numba import njit
 
-__all__ = ["rigid_bond_step", "explicit_bond_forces", "euler_move", "L0_PIN", "QuasiStaticSubstrate",
+__all__ = ["stability_limits", "rigid_bond_step", "explicit_bond_forces", "euler_move", "L0_PIN", "QuasiStaticSubstrate",
            "rigid_bond_move_given_nodes"]
 
 L0_PIN = 1e-9  # um: a bond shorter than this pins the vertex to the node (no pivot direction)
@@ -292,3 +292,33 @@ def euler_move(n_vert, alive, x, y, fx, fy, mu, dt, rx, ry, fnx, fny, node_fixed
                 rx[j] += fnx[j] / mu_s * dt
                 ry[j] += fny[j] / mu_s * dt
     return dmax
+
+
+def stability_limits(ip: dict, integrator: str, substrate: str, substeps: int = 1) -> dict:
+    """Largest stable explicit step (hr) of each stiff linear term, from its relaxation rate
+    (explicit Euler on x' = -r x is stable for dt r < 2). Terms:
+
+    - ``bond``: the adhesion spring of the explicit integrator, rate k_f (1/mu + 1/mu_s) (1/mu
+      on a fixed substrate), per sub-step; absent under ``rigid_bonds`` (solved exactly);
+    - ``substrate``: an unbound node of the elastic lattice, rate <= 6 k_s / mu_s (Gershgorin
+      bound of the triangular lattice's stiffness, so the limit is conservative);
+    - ``cortex``: the stiffest cell term, rate ~ 2 (Gamma + 2 K A0) / mu (edge tension and area
+      stiffness on a vertex; a generous bound).
+
+    Returns ``{term: (dt_max_hr, description)}``; the caller compares dt (per sub-step for the
+    bonds) with each."""
+    mu, mu_s = ip["mu"], ip["mu_s"]
+    out = {}
+    if integrator == "explicit":
+        r = ip["k_f"] * (1.0 / mu + (1.0 / mu_s if substrate == "elastic" else 0.0))
+        out["bond"] = (2.0 / r * max(substeps, 1),
+                       f"adhesion springs k_f = {ip['k_f']:.3g} nN/um with mu = {mu * 3600:.3g} and "
+                       f"mu_s = {mu_s * 3600:.3g} nN s/um (explicit sub-steps)")
+    if substrate == "elastic":
+        out["substrate"] = (2.0 * mu_s / (6.0 * ip["k_s"]),
+                            f"substrate springs k_s = {ip['k_s']:.3g} nN/um against node friction "
+                            f"mu_s = {mu_s * 3600:.3g} nN s/um")
+    out["cortex"] = (2.0 * mu / (2.0 * (ip["Gamma"] + 2.0 * ip["K"] * ip["A0"])),
+                     f"cell mechanics Gamma = {ip['Gamma']:.3g} nN/um, K = {ip['K']:.3g} nN/um^3 "
+                     f"against mu = {mu * 3600:.3g} nN s/um")
+    return out

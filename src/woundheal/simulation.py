@@ -24,7 +24,7 @@ from . import topology
 from .adhesion import bind_all, step_probability, update_adhesions
 from .energy import cell_forces, purse_string_forces
 from .geometry import cell_geometry, cell_is_simple
-from .integrate import (QuasiStaticSubstrate, euler_move, explicit_bond_forces,
+from .integrate import (QuasiStaticSubstrate, stability_limits, euler_move, explicit_bond_forces,
                         rigid_bond_move_given_nodes, rigid_bond_step)
 from .motility import (active_forces, purse_string_edges, segment_curvatures,
                        update_modes_curvature, update_modes_stochastic, wound_segments)
@@ -99,6 +99,8 @@ class Simulation:
         self.p = p = params or Params()
         self.ip = ip = p.internal()
         self.seed = int(seed)
+        self.st = None
+        self._check_stability()  # before the tissue build: a step that cannot work fails at once
         # separate streams: the tissue depends only on (seed, tissue parameters), so grid cells
         # that share a seed share their initial tissue (common random numbers, A46)
         self.rng_tissue = np.random.default_rng([self.seed, 0])
@@ -151,11 +153,31 @@ class Simulation:
         m = np.isin(loop_id, np.flatnonzero(kind == 1))
         return float(-_loops_signed_area(loop_v[m], loop_id[m], self.st.x, self.st.y))
 
+    def _check_stability(self) -> None:
+        """Refuse a step that an explicit term cannot take (spec 3.16 item 5), naming the term
+        and the largest stable dt, instead of letting the run blow up later."""
+        p, ip = self.p, self.ip
+        lim = stability_limits(ip, p.integrator, p.substrate, p.explicit_substeps)
+        for term, (dt_max, what) in lim.items():
+            if ip["dt"] < dt_max:
+                continue
+            s_max = dt_max * 3600.0
+            if term == "bond":
+                n_min = math.ceil(p.explicit_substeps * ip["dt"] / dt_max * 1.0001)
+                advice = (f"With integrator = explicit the largest stable dt is {s_max:.3g} s at "
+                          f"explicit_substeps = {p.explicit_substeps}; use explicit_substeps >= "
+                          f"{n_min} or integrator = rigid_bonds (the k_f -> infinity limit).")
+            else:
+                advice = (f"The largest stable dt is {s_max:.3g} s"
+                          + ("; raise mu_s or use substrate = rigid or quasistatic." if term == "substrate" else "."))
+            raise self._error(f"dt = {p.dt} s is too large for the {what}", advice)
+
     def _error(self, what: str, advice: str = "") -> SimulationError:
         st, p = self.st, self.p
         diff = p.differences()
+        where = f"step {st.step} (t = {st.t * 60:.2f} min" if st is not None else "set-up (step 0"
         return SimulationError(
-            f"step {st.step} (t = {st.t * 60:.2f} min, seed {self.seed}): {what}. "
+            f"{where}, seed {self.seed}): {what}. "
             f"Parameters differing from the paper defaults: {diff or 'none'}."
             + (f" {advice}" if advice else ""))
 
