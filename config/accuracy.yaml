@@ -44,6 +44,15 @@ knobs:
     held: {t_max: 20.0}
     seeds: [1]
 
+  output_geometry:   # scene switch: vertex positions, polygons and bonds in every frame
+    values: [false, true]
+    reference: true
+    default: false
+  output_substrate:  # scene switch: node displacements every frame (traction figures)
+    values: [false, true]
+    reference: true
+    default: false
+
 # reduced studies for the quick and tiny scales (the `scale` of config/config.yaml)
 scales:
   quick:
@@ -56,6 +65,8 @@ scales:
       N: [100, 150]
       frame_interval: [1, 10]
       substrate: [elastic, rigid]
+      output_geometry: [false, true]
+      output_substrate: [false, true]
   tiny:
     seeds: [1]
     held: {t_max: 2.0, N: 40, relax_time: 2.0}
@@ -66,3 +77,5 @@ scales:
       N: [40]
       frame_interval: [1, 10]
       substrate: [elastic, rigid]
+      output_geometry: [false, true]
+      output_substrate: [false, true]

@@ -41,6 +41,9 @@ KNOB_KIND = {
     "N": ("max", None),
     "frame_interval": ("min", None),
     "substrate": (None, None),
+    # scene switches: recording never changes the dynamics (tested), so their cost is the point
+    "output_geometry": (None, None),
+    "output_substrate": (None, None),
 }
 
 
