@@ -4,6 +4,8 @@
 #   snakemake --profile config/profiles/quick     # reduced grids: the whole DAG in minutes
 #   snakemake fig3 s8                 # some figures
 #   snakemake --report results/report.html
+#   snakemake -j2 accuracy            # speed against accuracy per resolution knob (docs/accuracy.md)
+#   snakemake report                  # the claims report (results/report/index.html) from the figures built
 # The logic lives in woundheal.pipeline (tested without Snakemake); see docs/pipeline.md.
 from snakemake.utils import min_version
 
@@ -22,9 +24,12 @@ rule all:
     input:
         "results/runs/index.tsv",
         [t for f in FIGURES for t in figure_targets(f)],
+        "results/report/index.html",
     default_target: True
 
 
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/summarize.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/report.smk"
+include: "workflow/rules/accuracy.smk"

@@ -253,3 +253,30 @@ scales:
     keep_dims: [t1]
     max_replicates: 1
     held: {t_max: 3.0, relax_time: 2.0, N: 40}
+  ci:
+    # the claims' CI trend run (tests/claims, docs/claims.md): every tier-1 claim's sweep with
+    # 2-3 values per swept key, 5 replicates (the spec's minimum for C01) and t_max = 120 min,
+    # the upper bound of C02's window (a later closure fails C02 whatever t_max is; for the
+    # "A faster than B" tests censoring at 120 min can turn a pass into a tie, never a fail into
+    # a pass). Grids are chosen to share runs with the default wound; one-value grids make the
+    # claims over them NOT RUN. Build with the targets of tests/claims/conftest.py.
+    grids:
+      KP: [0.0, 4.0, 1000.0]
+      ES3: [4.0, 16.0]
+      ES4: [4.0]
+      RAD: [10.0, 15.0]
+      AR: [1.0, 2.0]
+      P0S: [3.6, 4.2]
+      V0S: [10.0]
+      NCELL: [150]
+      RHO: [0.6]
+      KOFF: [25.0]
+      GPS: [300.0]
+      FP: [2.0]
+      KSTAR: [0.05]
+      SHAPES: [0.2]
+      S9P0: [3.6]
+    thin: 2
+    keep_dims: [mode, adhesion, t1, k_p]
+    max_replicates: 5
+    held: {t_max: 120.0}

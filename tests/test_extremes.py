@@ -24,9 +24,10 @@ KNOWN_FAILURES: dict = {}
 @pytest.mark.parametrize("name", [pytest.param(n, marks=pytest.mark.xfail(
     reason=KNOWN_FAILURES[n], strict=True, raises=SimulationError)) if n in KNOWN_FAILURES else n
     for n in CORNERS])
-def test_corner_runs_cleanly(name):
+def test_corner_runs_cleanly(name, tmp_path_factory):
+    cache = tmp_path_factory.getbasetemp() / "tissues"
     p = Params(t_max=4.0, **CORNERS[name])
-    sim = Simulation(p, seed=1)
+    sim = Simulation(p, seed=1, tissue_cache=cache)
     sim.run()
     st = sim.st
     # topology is consistent; cells may fold locally in the dynamics (counted, docs/model.md)
@@ -35,6 +36,15 @@ def test_corner_runs_cleanly(name):
     assert sim.n_folded_cells() <= 0.1 * st.n_cells, sim.n_folded_cells()
     assert np.isfinite(st.x[:st.n_vert][st.alive[:st.n_vert]]).all()
     assert sim.wound_area(sim.bs) > 0
+    # Halving dt (3.6 -> 1.8 s, same tissue) moves A(4 min)/A(0) by at most 0.03: the threshold
+    # was fixed before the runs (a default wound loses about 0.1 of its area in 4 minutes, so
+    # 0.03 leaves room for the O(dt) kinetics error of docs/accuracy.md while catching an
+    # unstable or step-dependent corner)
+    a = [sim.wound_area(sim.bs) / sim.initial_wound_area]
+    half = Simulation(Params(t_max=4.0, dt=1.8, **CORNERS[name]), seed=1, tissue_cache=cache)
+    half.run()
+    a.append(half.wound_area(half.bs) / half.initial_wound_area)
+    assert abs(a[0] - a[1]) <= 0.03, a
 
 
 def test_passive_tissue_energy_does_not_increase():
@@ -73,3 +83,4 @@ def test_a_step_too_large_for_the_protrusion_stops_with_the_dt_to_use():
     with pytest.raises(SimulationError, match=r"moved .* um in one step.*dt = 72\.0 s is too large for "
                                               r"these forces; try dt <= "):
         woundheal.simulate(Params(dt=72.0, k_p=0.0, t_max=10.0, **SMALL), seed=1)
+

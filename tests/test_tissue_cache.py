@@ -33,7 +33,7 @@ def test_cached_run_is_bit_identical(tmp_path):
 
 def test_dynamics_parameters_share_a_tissue_and_tissue_parameters_do_not():
     p = Params(**SMALL)
-    assert tissue_key(p, 1) == tissue_key(dataclasses.replace(p, k_p=1000.0, E_s=16.0), 1)
+    assert tissue_key(p, 1) == tissue_key(dataclasses.replace(p, k_p=1000.0, E_s=16.0, dt=1.8), 1)
     assert tissue_key(p, 1) != tissue_key(p, 2)
     assert tissue_key(p, 1) != tissue_key(dataclasses.replace(p, R=6.0), 1)
 

@@ -259,7 +259,8 @@ class Simulation:
                 f"a vertex moved {dmax:.3g} um in one step (limit max_step_displacement = "
                 f"{ip['max_step_displacement']} um)",
                 f"dt = {p.dt} s is too large for these forces; try dt <= "
-                f"{p.dt * ip['max_step_displacement'] / dmax:.3g} s.")
+                f"{0.5 * p.dt * ip['max_step_displacement'] / dmax:.3g} s (half the step at which "
+                f"this displacement would just reach the limit: forces grow as the mesh deforms).")
         # 6. polarity diffusion
         if ip["D_r"] > 0:
             st.theta += math.sqrt(2.0 * ip["D_r"] * ip["dt"]) * normals(self.dyn_seed, STREAM_POLARITY,

@@ -290,6 +290,9 @@ def _remove_cells(st: SimState, keep: np.ndarray) -> SimState:
     return new
 
 
+RELAX_DT = 0.001  # hr (3.6 s, Table 1): step of the pre-wound active relaxation
+
+
 def make_wounded_tissue(params, rng: np.random.Generator, ip=None) -> tuple[SimState, dict]:
     """Build the relaxed, wounded tissue of Section 3.12 (no substrate yet).
 
@@ -318,9 +321,12 @@ def make_wounded_tissue(params, rng: np.random.Generator, ip=None) -> tuple[SimS
     # 2. refine, minimise, active relaxation (dt of the run; T1s on), minimise again
     relax(st, ip, 20, 0.01, t1=True)  # capped steps first: the raw Voronoi has very short edges
     fire_minimize(st, ip)
-    n_active = int(round(ip["relax_time"] / ip["dt"]))
+    # the active relaxation always steps at the paper's dt (3.6 s), whatever the run's dt: a
+    # time-step study then starts every dt from the same tissue (its differences are the
+    # dynamics', not the initial condition's)
+    n_active = int(round(ip["relax_time"] / RELAX_DT))
     if n_active > 0:
-        relax(st, ip, n_active, ip["dt"], mu_v0=ip["mu"] * ip["v0"], D_r=ip["D_r"], rng=rng, t1=True)
+        relax(st, ip, n_active, RELAX_DT, mu_v0=ip["mu"] * ip["v0"], D_r=ip["D_r"], rng=rng, t1=True)
     pre_resid, _ = fire_minimize(st, ip)
     # 3. wound: remove cells with a vertex inside the curve, keep the N nearest the centre
     A, _, ccx, ccy = cell_geometry(st.cells, st.cell_n, st.x, st.y)

@@ -26,10 +26,10 @@ import numpy as np
 from .state import SimState
 
 # bump when make_wounded_tissue changes what it builds: old entries then simply stop matching
-TISSUE_VERSION = 1
+TISSUE_VERSION = 2
 
 TISSUE_FIELDS = ("N", "A0", "P0", "Gamma", "K", "n_lloyd", "shape", "R", "AR", "flower_eps",
-                 "L_max", "L_min", "L_star", "v0", "D_r", "mu", "dt", "relax_time")
+                 "L_max", "L_min", "L_star", "v0", "D_r", "mu", "relax_time")
 
 _ARRAYS = ("x", "y", "alive", "vid", "bound", "node", "l0", "bond_fx", "bond_fy", "cells",
            "cell_n", "mode", "theta", "vc", "vcn")

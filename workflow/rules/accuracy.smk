@@ -1,10 +1,14 @@
 # Speed against accuracy (issue 7, docs/accuracy.md): `snakemake -j2 accuracy`. One job per
 # knob value simulates that value's seeds (config/accuracy.yaml); one job draws the error
 # against wall time per knob and writes the table. Not part of `all`.
+from pathlib import Path as _Path
+
 from woundheal import accuracy as _acc
 
-ACCURACY = _acc.load_study("config/accuracy.yaml",
-                           config.get("scale", "paper"))
+# the working directory's study if it has one (snakemake -d DIR), else the repository's
+_ACC_STUDY = next(str(p) for p in (_Path("config/accuracy.yaml"),
+                                   _Path(workflow.basedir) / "config" / "accuracy.yaml") if p.exists())
+ACCURACY = _acc.load_study(_ACC_STUDY, config.get("scale", "paper"))
 _ACC_FILES = {(k, t): f"results/accuracy/{k}/{t}.nc"
               for k, kn in ACCURACY["knobs"].items() for t in kn["tokens"]}
 
@@ -37,6 +41,8 @@ rule accuracy_figure:
                    category="Accuracy"),
         pdf="results/accuracy/accuracy.pdf",
         csv="results/accuracy/accuracy.csv",
+    params:
+        study=_ACC_STUDY,
     log:
         "results/logs/accuracy/figure.log",
     threads: 1

@@ -57,9 +57,9 @@ $defs:
 
 properties:
   scale:
-    description: paper (the spec's grids), quick (minutes on 2 cores) or tiny (smoke test)
+    description: paper (the spec's grids), quick (minutes on 2 cores), tiny (smoke test) or ci (the claims' CI grid)
     type: string
-    enum: [paper, quick, tiny]
+    enum: [paper, quick, tiny, ci]
     default: paper
   seeds:
     type: object
@@ -121,3 +121,4 @@ properties:
     properties:
       quick: {$ref: "#/$defs/scale"}
       tiny: {$ref: "#/$defs/scale"}
+      ci: {$ref: "#/$defs/scale"}

@@ -133,6 +133,7 @@ def summarize(trajectory, law: str = "paper", h_g: float | None = None, traction
     )
     tv = dict.fromkeys(tnames, np.nan)
     tmiss = None
+    ser = None
     if not f.has_substrate:
         tmiss = TO.NO_SUBSTRATE
     elif not traction:
@@ -246,6 +247,15 @@ def summarize(trajectory, law: str = "paper", h_g: float | None = None, traction
         "fraction of purse-string leading-edge bonds with psi < 45 deg", "S3 Fig B, C21, C22", miss=gm,
         n=av["purse_string_n"])
 
+    # ------------------------------------------------------------------ claim reductions
+    # sufficient statistics and small distributions that let woundheal.claims pool samples over
+    # replicates from the scalar summaries (C18, C58-C60, C64, C65; docs/claims.md)
+    try:
+        _claim_reductions(f, out, ser, None if f.has_geometry else NO_GEOMETRY)
+    except Exception as e:  # noqa: BLE001 - these extras must never cost the run its summary
+        for name in CLAIM_REDUCTIONS:
+            out[name] = xr.DataArray(np.nan, attrs=dict(missing=f"{type(e).__name__}: {e}"))
+
     ds = xr.Dataset(out, coords=params_coords(f))
     ds.attrs.update(params=json.dumps(f.params, sort_keys=True), seed=int(f.seed),
                     woundheal_version=str(f.ds.attrs.get("woundheal_version", "")),
@@ -253,6 +263,82 @@ def summarize(trajectory, law: str = "paper", h_g: float | None = None, traction
                     traction_grid_spacing_um=float(TO._hg(f, h_g)),
                     description="scalar observables of one run (woundheal.observables.summarize)")
     return ds
+
+
+N_THETA_BINS = 24
+#: (kappa, v_n) sufficient statistics per run: pooled least squares over replicates is exact
+VN_KAPPA_STATS = ("n", "sum_k", "sum_v", "sum_kk", "sum_kv", "sum_vv", "n_neg", "sum_v_neg", "n_pos", "sum_v_pos")
+THETA_CENTRES_DEG = np.sort(np.where(np.arange(N_THETA_BINS) * 15.0 > 180.0, np.arange(N_THETA_BINS) * 15.0 - 360.0,
+                                     np.arange(N_THETA_BINS) * 15.0))
+CLAIM_REDUCTIONS = (("edge_traction_area_rho", "edge_traction_area_p", "kappa_q25", "kappa_q75")
+                    + tuple(f"vn_kappa_{k}" for k in VN_KAPPA_STATS)
+                    + tuple(f"theta_count_{i:02d}" for i in range(N_THETA_BINS)))
+
+
+def _claim_reductions(f, out: dict, ser, gm):
+    """Per-run reductions for the claim checks, added to ``out``; NaN with ``missing`` when the run
+    cannot give them (``ser``: the traction series or None; ``gm``: why geometry is missing)."""
+    from scipy import stats
+
+    def put(name, value, units, long_name, figure="", miss=None):
+        a = dict(units=units, long_name=long_name, figure=figure)
+        if miss:
+            a["missing"] = miss
+        out[name] = xr.DataArray(value, attrs=a)
+
+    # C18: Spearman rho(A(t), |edge T_r(t)|) over the substrate frames with A >= 0.05 A0
+    rho = pv = np.nan
+    miss = None
+    if ser is None:
+        miss = TO.NO_SUBSTRATE if not f.has_substrate else "traction reductions skipped"
+    elif gm:
+        miss = gm
+    else:
+        t = ser["time"].values
+        er = np.abs(ser["edge_T_r"].values)
+        area = np.interp(t, f.time, f.area)
+        m = np.isfinite(er) & (area >= 0.05 * f.area[0])
+        if m.sum() >= 3 and np.ptp(er[m]) > 0 and np.ptp(area[m]) > 0:
+            r = stats.spearmanr(area[m], er[m])
+            rho, pv = float(r.statistic), float(r.pvalue)
+    put("edge_traction_area_rho", rho, "1", "Spearman rho(A(t), |mean edge T_r(t)|), frames with A >= 0.05 A0",
+        "C18", miss=miss)
+    put("edge_traction_area_p", pv, "1", "two-sided p of edge_traction_area_rho", "C18", miss=miss)
+
+    # C64, C65: theta counts in 24 bins centred on k 15 deg, one scalar per bin (pooled over
+    # replicates by summing), ordered by centre from -165 deg to 180 deg
+    counts = np.full(N_THETA_BINS, np.nan)
+    if not gm:
+        th = kinematics.theta_samples(f)["theta"].values
+        th = th[np.isfinite(th)]
+        dens = kinematics.theta_distribution(th, N_THETA_BINS)
+        counts = np.round(dens.values * th.size * (2 * np.pi / N_THETA_BINS)) if th.size else np.zeros(N_THETA_BINS)
+        centres = np.rad2deg(dens["theta"].values)
+    else:
+        centres = THETA_CENTRES_DEG
+    for i in range(N_THETA_BINS):
+        put(f"theta_count_{i:02d}", float(counts[i]), "1",
+            f"theta samples in the 15-deg bin centred on {centres[i]:g} deg", "Fig 4B, C64, C65", miss=gm)
+
+    # C58-C60: (kappa, v_n) sums over the wound-vertex samples of t <= 0.7 t_c
+    vals = dict.fromkeys(VN_KAPPA_STATS, np.nan)
+    q = (np.nan, np.nan)
+    if not gm:
+        ev = geometry.edge_velocity_curvature(f)
+        k, v = ev["kappa"].values, ev["v_n"].values
+        ok = np.isfinite(k) & np.isfinite(v)
+        k, v = k[ok], v[ok]
+        vals.update(n=float(k.size), sum_k=float(k.sum()), sum_v=float(v.sum()), sum_kk=float(k @ k),
+                    sum_kv=float(k @ v), sum_vv=float(v @ v), n_neg=float((k < -0.05).sum()),
+                    sum_v_neg=float(v[k < -0.05].sum()), n_pos=float((k > 0.05).sum()),
+                    sum_v_pos=float(v[k > 0.05].sum()))
+        if k.size:
+            q = (float(np.percentile(k, 25)), float(np.percentile(k, 75)))
+    for key in VN_KAPPA_STATS:
+        put(f"vn_kappa_{key}", vals[key], "mixed", f"(kappa, v_n) sample statistic {key} (t <= 0.7 t_c)",
+            "Fig 2F, C58-C60", miss=gm)
+    put("kappa_q25", q[0], "um-1", "25th percentile of the wound-vertex curvature samples", "C59", miss=gm)
+    put("kappa_q75", q[1], "um-1", "75th percentile of the wound-vertex curvature samples", "C59", miss=gm)
 
 
 def stack_runs(summaries, dims=("k_p",)) -> xr.Dataset:

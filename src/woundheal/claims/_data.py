@@ -1,0 +1,245 @@
+"""Helpers shared by the checks: selecting grid cells, replicate-level values with censoring, and
+the spec's statistics (section 0: one-sided Mann-Whitney, Spearman trend, "argmin intermediate").
+Every random resampling takes its generator from :func:`rng` (seeded by a string), so the report is
+deterministic."""
+from __future__ import annotations
+
+import hashlib
+import math
+
+import numpy as np
+from scipy import stats
+
+from ._core import NotRun, Part, fmt
+
+ALPHA = 0.05
+#: the spec's mode labels (section 0) as k_p values, for sweeps swept over k_p
+MODE_KP = {"C": 0.0, "PS": 1000.0, "M": 4.0}
+TC = "closure_time_capped"
+
+
+def rng(*key) -> np.random.Generator:
+    h = hashlib.sha256(repr(key).encode()).digest()
+    return np.random.default_rng(int.from_bytes(h[:8], "little"))
+
+
+# ============================================================================ access
+def var(ds, name: str):
+    if name not in ds:
+        raise NotRun(f"observable {name} not in {ds.attrs.get('figure', '?')}/{ds.attrs.get('sweep', '?')}")
+    da = ds[name]
+    if da.dtype.kind in "fc" and not np.isfinite(da.values).any():
+        why = da.attrs.get("missing") or "all values NaN"
+        raise NotRun(f"observable {name} missing in {ds.attrs.get('figure', '?')}/{ds.attrs.get('sweep', '?')}: {why}")
+    return da
+
+
+def dim_values(ds, dim: str) -> list:
+    if dim not in ds.dims:
+        raise NotRun(f"{ds.attrs.get('figure', '?')}/{ds.attrs.get('sweep', '?')} is not swept over {dim} "
+                     f"(dims: {', '.join(d for d in ds.dims if d not in ('replicate', 't'))})")
+    return ds[dim].values.tolist()
+
+
+def _match(values, v):
+    for x in values:
+        if isinstance(x, str) or isinstance(v, str):
+            if str(x) == str(v):
+                return x
+        elif math.isclose(float(x), float(v), rel_tol=1e-9, abs_tol=1e-12):
+            return x
+    return None
+
+
+def sel(obj, **kw):
+    """``obj.sel`` by value with a tolerance; NotRun naming the missing value."""
+    out = {}
+    for d, v in kw.items():
+        vals = dim_values(obj, d) if hasattr(obj, "dims") and d in obj.dims else None
+        if vals is None:
+            raise NotRun(f"not swept over {d}")
+        m = _match(vals, v)
+        if m is None:
+            raise NotRun(f"{d} = {v} not in the grid (values: {', '.join(str(x) for x in vals)})")
+        out[d] = m
+    return obj.sel(out)
+
+
+def mode_sel(ds, mode: str):
+    """The cells of ``mode`` (C, PS, M, CS): by the ``mode`` dimension or by its k_p value."""
+    if "mode" in ds.dims:
+        return sel(ds, mode=mode)
+    if "k_p" in ds.dims and mode in MODE_KP:
+        return sel(ds, k_p=MODE_KP[mode])
+    raise NotRun(f"mode {mode} not in {ds.attrs.get('figure', '?')}/{ds.attrs.get('sweep', '?')}")
+
+
+def reps(da) -> np.ndarray:
+    """Finite replicate-level values of a 1-d (replicate) DataArray."""
+    v = np.asarray(da.values, dtype=float).ravel()
+    return v[np.isfinite(v)]
+
+
+def tc(ds) -> tuple[np.ndarray, int, int]:
+    """Closure times (min) of the cell's replicates with censored runs counted as t_max
+    (``closure_time_capped``), and the numbers censored and failed (failed runs are dropped)."""
+    v = np.asarray(var(ds, TC).values, dtype=float).ravel()
+    cens = int(np.nansum(np.asarray(ds["censored"].values, dtype=float))) if "censored" in ds else 0
+    failed = int(np.nansum(np.asarray(ds["failed"].values, dtype=float))) if "failed" in ds else 0
+    return v[np.isfinite(v)], cens, failed
+
+
+def pairs(ds, dim: str, name: str, transform=None):
+    """(x, y) replicate-level samples pooled over ``dim`` (every other dim already selected)."""
+    xs, ys = [], []
+    for x in dim_values(ds, dim):
+        y = reps(var(sel(ds, **{dim: x}), name))
+        if transform is not None:
+            y = transform(y)
+        xs += [float(x)] * len(y)
+        ys += list(y)
+    return np.array(xs), np.array(ys)
+
+
+def need_levels(values, k: int, what: str):
+    if len(values) < k:
+        raise NotRun(f"{what} has {len(values)} value(s) in this grid; the test needs at least {k}")
+
+
+# ============================================================================ statistics
+def mw_less(a, b) -> float:
+    """One-sided Mann-Whitney p of a < b (NaN when either has < 2 values)."""
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    if len(a) < 2 or len(b) < 2:
+        return float("nan")
+    if np.all(a == a[0]) and np.all(b == a[0]):
+        return 1.0
+    return float(stats.mannwhitneyu(a, b, alternative="less").pvalue)
+
+
+def _corr(test, x, y) -> tuple[float, float]:
+    """(statistic, two-sided p) of ``test`` on the finite pairs; NaN when undefined (< 3 pairs or a
+    constant variable)."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    ok = np.isfinite(x) & np.isfinite(y)
+    x, y = x[ok], y[ok]
+    if len(x) < 3 or np.all(x == x[0]) or np.all(y == y[0]):
+        return float("nan"), float("nan")
+    r = test(x, y)
+    return float(r.statistic), float(r.pvalue)
+
+
+def spearman(x, y) -> tuple[float, float]:
+    return _corr(stats.spearmanr, x, y)
+
+
+def pearson(x, y) -> tuple[float, float]:
+    return _corr(stats.pearsonr, x, y)
+
+
+def trend_part(name, x, y, sign: int, alpha: float = ALPHA, required=True) -> Part:
+    """Spearman rho with the stated sign and p < alpha (spec section 0 "Trend")."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    ok_ = np.isfinite(x) & np.isfinite(y)
+    if ok_.sum() < 3 or len(np.unique(x[ok_])) < 2:
+        return Part(name, None, f"n = {int(ok_.sum())}", required=required,
+                    why="(fewer than 3 values or one level: rho undefined)")
+    if np.all(y[ok_] == y[ok_][0]):
+        return Part(name, False, f"constant {fmt(y[ok_][0])} over n = {int(ok_.sum())} (no trend; e.g. every "
+                    "run censored at t_max)", required=required)
+    rho, p = spearman(x, y)
+    ok = bool(np.sign(rho) == sign and p < alpha)
+    return Part(name, ok, f"rho = {fmt(rho)}, p = {fmt(p)}, n = {len(x)}", p=p, required=required)
+
+
+def constant(y) -> bool:
+    """True when the finite values of y are all equal (e.g. every run censored at t_max)."""
+    y = np.asarray(y, float)
+    y = y[np.isfinite(y)]
+    return len(y) > 0 and bool(np.all(y == y[0]))
+
+
+def mw_part(name, a, b, alpha: float = ALPHA, required=True, label=("a", "b")) -> Part:
+    """One-sided MW a < b, p < alpha."""
+    p = mw_less(a, b)
+    txt = (f"median {label[0]} = {fmt(np.median(a)) if len(a) else 'nan'} vs {label[1]} = "
+           f"{fmt(np.median(b)) if len(b) else 'nan'}, p = {fmt(p)}, n = {len(a)}/{len(b)}")
+    if not np.isfinite(p):
+        return Part(name, None, txt, required=required, why="(fewer than 2 replicates)")
+    return Part(name, bool(p < alpha), txt, p=p, required=required)
+
+
+def frac_needed(n: int, k: int, of: int) -> int:
+    """The spec's "k of ``of``" (e.g. 4 of 5 levels) carried over to n levels: ceil(n k/of)."""
+    return int(math.ceil(n * k / of - 1e-9))
+
+
+def argmin_intermediate(cell, dim: str = "k_p", name: str = TC, key=("",), n_boot: int = 1000) -> dict:
+    """Spec section 0 "argmin intermediate" on one column (dims ``dim`` x replicate):
+    the k_p minimising the replicate-mean closure time lies strictly between 0 and 1000, both MW
+    tests t(k*) < t(0) and t(k*) < t(1000) pass, and the bootstrap probability (resampling
+    replicates within each k_p, 1000 times, seeded by ``key``) that the argmin is intermediate is
+    >= 0.8."""
+    kps = [float(k) for k in dim_values(cell, dim)]
+    if not (any(k == 0.0 for k in kps) and any(k == 1000.0 for k in kps) and any(0 < k < 1000 for k in kps)):
+        raise NotRun(f"{dim} grid {kps} lacks 0, 1000 or an intermediate value")
+    samples = [reps(var(sel(cell, **{dim: k}), name)) for k in kps]
+    if any(len(s) < 2 for s in samples):
+        raise NotRun("fewer than 2 replicates in some k_p cell")
+    means = np.array([s.mean() for s in samples])
+    i = int(np.argmin(means))
+    kstar = kps[i]
+    inter = 0.0 < kstar < 1000.0
+    p0 = mw_less(samples[i], samples[kps.index(0.0)]) if inter else float("nan")
+    p1 = mw_less(samples[i], samples[kps.index(1000.0)]) if inter else float("nan")
+    g = rng("argmin", *key)
+    boot_means = np.stack([s[g.integers(0, len(s), (n_boot, len(s)))].mean(axis=1) for s in samples], axis=1)
+    inter_k = np.array([0.0 < k < 1000.0 for k in kps])
+    boot = float(inter_k[np.argmin(boot_means, axis=1)].mean())
+    ok = bool(inter and p0 < ALPHA and p1 < ALPHA and boot >= 0.8)
+    return dict(ok=ok, kstar=kstar, means=means, kps=kps, p0=p0, p1=p1, boot=boot,
+                p=max(p0, p1) if inter else float("nan"),
+                text=f"k_p* = {fmt(kstar)} (mean t_c {fmt(means[i])} min; t(0) = {fmt(means[kps.index(0.0)])}, "
+                     f"t(1000) = {fmt(means[kps.index(1000.0)])}), MW p = {fmt(p0)}/{fmt(p1)}, "
+                     f"P_boot(intermediate) = {fmt(boot)}")
+
+
+def argmin_parts(ds, over: str, label: str, key: str, required=True) -> tuple[list[Part], list[bool]]:
+    """"argmin intermediate" at each value of ``over`` (one Part per column)."""
+    parts, oks = [], []
+    for v in dim_values(ds, over):
+        r = argmin_intermediate(sel(ds, **{over: v}), key=(key, over, v))
+        parts.append(Part(f"{label} = {v}", r["ok"], r["text"], p=r["p"], required=required))
+        oks.append(r["ok"])
+    return parts, oks
+
+
+def censor_note(*cells) -> str:
+    n_c = n_f = n = 0
+    for ds in cells:
+        v, c, f = tc(ds)
+        n += len(v) + f
+        n_c += c
+        n_f += f
+    out = []
+    if n_c:
+        out.append(f"{n_c} of {n} runs censored (counted as t_max)")
+    if n_f:
+        out.append(f"{n_f} failed runs excluded")
+    return "; ".join(out)
+
+
+def t_max_of(ds) -> float:
+    """The simulated time cap (min): the capped closure time of the censored runs (figure summaries
+    do not keep the run parameters), else the ``params`` attribute of a run summary, else NaN."""
+    import json
+
+    if "censored" in ds and TC in ds:
+        c = np.asarray(ds["censored"].values, float).ravel() > 0
+        v = np.asarray(ds[TC].values, float).ravel()
+        if c.any() and np.isfinite(v[c]).any():
+            return float(np.nanmax(v[c]))
+    try:
+        return float(json.loads(ds.attrs.get("params", "{}")).get("t_max", float("nan")))
+    except (TypeError, ValueError):
+        return float("nan")

@@ -1,0 +1,204 @@
+"""Section 2.2 of the spec: spatio-temporal patterns (C13-C27)."""
+from __future__ import annotations
+
+import numpy as np
+from scipy import stats
+
+from ._core import NotRun, Outcome, Part, check, fmt
+from ._data import ALPHA, censor_note, frac_needed, mode_sel, mw_part, reps, spearman, var
+
+KYMO = ("velocity kymographs (bin-mean v_r, |v_theta| over time and distance) are not in the "
+        "summaries: woundheal.observables.velocity_kymograph needs the trajectories (Fig 1D-E not drawn yet)")
+
+
+@check("C13", "t <= 0.15 t_c, k_p = 4: Spearman rho(d, bin-mean |v_r|) < 0 and rho(d, bin-mean |v_theta|) < 0, "
+              "p < 0.05; first bin holds the maximum")
+def c13(s):
+    s.sweep("fig1", "CF")
+    raise NotRun(KYMO)
+
+
+@check("C14", "band width w(t) of high |v_r|: mean over [0.6, 0.9] t_c < over [0.05, 0.3] t_c, paired")
+def c14(s):
+    s.sweep("fig1", "CF")
+    raise NotRun(KYMO)
+
+
+@check("C15", "mean |v_theta| (d < 10 um) and |v_theta|/|v_r| lower in [0.6, 0.9] t_c than in [0.05, 0.3] t_c")
+def c15(s):
+    s.sweep("fig1", "CF")
+    raise NotRun(KYMO)
+
+
+def _share(x, need_frac=(4, 5)):
+    x = np.asarray(x, bool)
+    need = frac_needed(len(x), *need_frac)
+    return int(x.sum()), len(x), need
+
+
+@check("C16", "k_p = 4: mean edge T_r > 0 over [0, 0.15] t_c and < 0 over [0.6, 0.95] t_c, both in >= 4 of 5 "
+              "replicates; (soft) sign change while coverage in [0.3, 0.95]")
+def c16(s):
+    g = s.sweep("fig1", "CF")
+    e, l = reps(var(g, "edge_traction_r_early")), reps(var(g, "edge_traction_r_late"))
+    k1, n1, need = _share(e > 0)
+    k2, n2, _ = _share(l < 0)
+    parts = [Part("early T_r > 0", bool(k1 >= need), f"{k1} of {n1} (need {need}); mean {fmt(np.mean(e))} Pa"),
+             Part("late T_r < 0", bool(k2 >= need), f"{k2} of {n2} (need {need}); mean {fmt(np.mean(l))} Pa"),
+             Part("sign change at coverage 0.3-0.95", None, required=False,
+                  why="(edge T_r(t) series not in the summaries)")]
+    return Outcome(parts, n=str(n1), note=censor_note(g) + ("; windows of censored runs use t_end" if censor_note(g) else ""))
+
+
+@check("C17", "k_p = 0: edge T_r > 0 in >= 90 % of frames; mean T_r 10-30 um from the edge < 0 over time")
+def c17(s):
+    g = mode_sel(s.sweep("s2", "AD"), "C")
+    pf = reps(var(g, "edge_traction_r_positive_fraction"))
+    band = reps(var(g, "band_traction_r_mean"))
+    parts = [Part("edge T_r > 0 in >= 90 % of frames", bool(np.mean(pf) >= 0.9),
+                  f"mean fraction {fmt(np.mean(pf))} (min {fmt(np.min(pf))})"),
+             Part("band T_r < 0", bool(np.mean(band) < 0), f"mean {fmt(np.mean(band))} Pa ({int(np.sum(band < 0))} of {len(band)} < 0)")]
+    return Outcome(parts, n=str(len(pf)), note="band = 10-30 um from the wound boundary (the spec's alternative "
+                   "to the 2nd/3rd cell rows); fractions pooled as the replicate mean")
+
+
+@check("C18", "k_p = 1000: edge T_r < 0 in >= 90 % of frames; Spearman rho(A(t), |edge T_r(t)|) < 0, p < 0.05 "
+              "(frames with A >= 0.05 A0)")
+def c18(s):
+    g = mode_sel(s.sweep("s2", "AD"), "PS")
+    pf = reps(var(g, "edge_traction_r_positive_fraction"))
+    neg = 1.0 - pf
+    parts = [Part("edge T_r < 0 in >= 90 % of frames", bool(np.mean(neg) >= 0.9),
+                  f"mean fraction {fmt(np.mean(neg))} (min {fmt(np.min(neg))})")]
+    rho = np.asarray(var(g, "edge_traction_area_rho").values, float).ravel()
+    p = np.asarray(var(g, "edge_traction_area_p").values, float).ravel()
+    ok = np.isfinite(rho)
+    sig = (rho[ok] < 0) & (p[ok] < ALPHA)
+    k, n, need = _share(sig)
+    parts.append(Part("rho(A, |T_r|) < 0", bool(k >= need), f"{k} of {n} replicates significant (need {need}); "
+                      f"rho = {', '.join(fmt(r) for r in rho[ok])}", p=float(np.max(p[ok])) if ok.any() else np.nan))
+    return Outcome(parts, n=str(len(pf)), note="fraction of frames with T_r <= 0 (1 - positive fraction); the "
+                   "Spearman test is per replicate, required in >= 4 of 5 (the spec does not say how to pool)")
+
+
+@check("C19", "k_p = 4, d < 15 um, over time: RMS(T_theta)/RMS(T_r) in [0.3, 3]")
+def c19(s):
+    g = s.sweep("fig1", "CF")
+    r = reps(var(g, "edge_traction_rms_ratio"))
+    m = float(np.mean(r))
+    return Outcome([Part("RMS ratio", bool(0.3 <= m <= 3), f"mean {fmt(m)} (range {fmt(r.min())}-{fmt(r.max())})")],
+                   n=str(len(r)))
+
+
+def _binom_gt_half(frac, n):
+    k = int(round(frac * n))
+    return float(stats.binomtest(k, n, 0.5, alternative="greater").pvalue) if n > 0 else float("nan")
+
+
+@check("C20", "crawling leading-edge bonds (k_p = 0 and 4): histogram mode of psi in [0, 30] deg; fraction "
+              "psi < 45 deg > 0.5, one-sided binomial p < 0.05")
+def c20(s):
+    g = s.sweep("s3", "AE")
+    fr = np.concatenate([reps(var(mode_sel(g, m), "psi_below45_crawling")) for m in ("C", "M")])
+    m = float(np.mean(fr))
+    # the bond counts are not kept per replicate in the summaries: the binomial test runs over the
+    # replicates (each a trial: fraction > 0.5), which is the conservative reading
+    k = int(np.sum(fr > 0.5))
+    p = float(stats.binomtest(k, len(fr), 0.5, alternative="greater").pvalue) if len(fr) else float("nan")
+    parts = [Part("fraction psi < 45 > 0.5", bool(m > 0.5 and p < ALPHA), f"mean {fmt(m)}, {k} of {len(fr)} "
+                  f"replicates > 0.5, binomial p = {fmt(p)}", p=p),
+             Part("histogram mode in [0, 30] deg", None, required=False, why="(psi histogram not in the summaries)")]
+    return Outcome(parts, n=str(len(fr)), note="binomial test over replicates, not bonds (bond counts not summarised)")
+
+
+@check("C21", "k_p = 4: fraction psi > 45 deg larger for PS-cell bonds than crawling-cell bonds (z-test "
+              "p < 0.05) and in >= 4 of 5 replicates")
+def c21(s):
+    g = mode_sel(s.sweep("s3", "AE"), "M")
+    c = np.asarray(var(g, "psi_below45_crawling").values, float).ravel()
+    ps = np.asarray(var(g, "psi_below45_purse_string").values, float).ravel()
+    ok = np.isfinite(c) & np.isfinite(ps)
+    d = (1 - ps[ok]) - (1 - c[ok])   # tangential fraction, PS minus crawling
+    k, n, need = _share(d > 0)
+    if n >= 2 and np.any(d != 0):
+        p = float(stats.wilcoxon(d, alternative="greater").pvalue)
+    else:
+        p = float("nan")
+    parts = [Part("direction in replicates", bool(k >= need), f"{k} of {n} (need {need}); mean difference {fmt(np.mean(d))}"),
+             Part("paired test", bool(p < ALPHA) if np.isfinite(p) else None, f"Wilcoxon p = {fmt(p)}", p=p,
+                  why="(too few replicates)")]
+    return Outcome(parts, n=str(n), note="paired one-sided Wilcoxon over replicates in place of the pooled "
+                   "two-proportion z-test (bond counts not summarised)")
+
+
+@check("C22", "k_p = 1000: fraction of leading-edge bonds with psi < 45 deg > 0.5")
+def c22(s):
+    g = mode_sel(s.sweep("s3", "AE"), "PS")
+    fr = reps(var(g, "psi_below45_purse_string"))
+    return Outcome([Part("fraction psi < 45", bool(np.mean(fr) > 0.5), f"mean {fmt(np.mean(fr))}")], n=str(len(fr)))
+
+
+@check("C23", "k_p = 1000: circularity >= 0.9 for all frames with A >= 0.1 A0; circularity(C) < (PS) and "
+              "roughness(C) > (PS), one-sided MW p < 0.05")
+def c23(s):
+    g = s.sweep("s3", "AE")
+    cmin = reps(var(mode_sel(g, "PS"), "circularity_min"))
+    cc, cp = reps(var(mode_sel(g, "C"), "circularity")), reps(var(mode_sel(g, "PS"), "circularity"))
+    rc, rp = reps(var(mode_sel(g, "C"), "roughness")), reps(var(mode_sel(g, "PS"), "roughness"))
+    parts = [Part("PS circularity >= 0.9", bool(np.min(cmin) >= 0.9), f"min {fmt(np.min(cmin))}"),
+             mw_part("circularity C < PS", cc, cp, label=("C", "PS")),
+             mw_part("roughness PS < C", rp, rc, label=("PS", "C"))]
+    return Outcome(parts, n=str(len(cc)))
+
+
+@check("C24", "k_p = 0, R = 15: R_eff(t) linear fit over A in [0.05, 1] A0 has R^2 >= 0.9 and v in [5, 30] um/hr")
+def c24(s):
+    g = mode_sel(s.sweep("fig1", "G"), "C")
+    v, r2 = reps(var(g, "edge_speed")), reps(var(g, "edge_speed_r2"))
+    parts = [Part("R^2 >= 0.9", bool(np.median(r2) >= 0.9), f"median {fmt(np.median(r2))}"),
+             Part("v in [5, 30]", bool(5 <= np.median(v) <= 30), f"median {fmt(np.median(v))} um/hr")]
+    return Outcome(parts, n=str(len(v)), note="fit from t = 0 (the observables' edge_speed), not after the first "
+                   "3 min; replicate medians; " + censor_note(g))
+
+
+@check("C25", "k_p = 1000: Spearman rho(R_eff, -dR_eff/dt) < 0, p < 0.05 (5-frame smoothing, A in [0.05, 1] A0)")
+def c25(s):
+    g = mode_sel(s.sweep("fig1", "G"), "PS")
+    da = var(g, "ts_area_fraction").transpose("replicate", "t")
+    t = da["t"].values.astype(float)
+    a0 = reps(var(g, "initial_wound_area"))
+    xs, ys = [], []
+    for i, row in enumerate(np.asarray(da.values, float)):
+        m = np.isfinite(row) & (row >= 0.05)
+        if m.sum() < 7:
+            continue
+        r = np.sqrt(row[m] * (a0[i] if i < len(a0) else 1.0) / np.pi)
+        dr = np.gradient(r, t[m]) * 60.0
+        dr = np.convolve(np.pad(dr, 2, mode="edge"), np.ones(5) / 5, mode="valid")
+        xs += list(r)
+        ys += list(-dr)
+    if not xs:
+        raise NotRun("no PS replicate with a usable A(t)")
+    rho, p = spearman(xs, ys)
+    return Outcome([Part("rho(R_eff, speed) < 0", bool(rho < 0 and p < ALPHA), f"rho = {fmt(rho)}, p = {fmt(p)}", p=p)],
+                   n=f"{len(xs)} samples", note="A(t) resampled every 0.6 min (summary series), frames pooled over "
+                   "replicates; " + censor_note(g))
+
+
+@check("C26", "per mode: correlation length xi (first zero of C_vv from its peak) in [34, 90] um")
+def c26(s):
+    g = s.sweep("s13", "AC")
+    parts = []
+    for m in ("C", "PS", "M"):
+        xi = reps(var(mode_sel(g, m), "correlation_length"))
+        x1 = reps(var(mode_sel(g, m), "correlation_length_1e"))
+        parts.append(Part(f"xi({m})", bool(34 <= np.mean(xi) <= 90) if len(xi) else None,
+                          f"mean {fmt(np.mean(xi) if len(xi) else np.nan)} um (xi_1/e {fmt(np.mean(x1) if len(x1) else np.nan)})",
+                          why="(no finite crossing)"))
+    return Outcome(parts, note="crossing searched from the first C_vv maximum (docs/observables.md), replicate mean")
+
+
+@check("C27", "per mode: min C_vv over r in [2R, 2R + 40 um] at 0.3 t_c < -0.05 (PS: in >= 4 of 5 replicates)")
+def c27(s):
+    s.sweep("s13", "AC")
+    raise NotRun("C_vv(r) curves are not in the summaries (only the correlation lengths)")

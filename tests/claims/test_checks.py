@@ -1,0 +1,167 @@
+"""The claim checks on synthetic summaries (no simulation): a world with the paper's effects
+planted gives PASS, the reversed world FAIL, missing figures or observables NOT RUN with the
+reason; the report writer; determinism; sensitivity variants."""
+import csv
+import math
+
+import numpy as np
+import pytest
+
+from woundheal import claims
+from woundheal.claims import FAIL, NOT_RUN, PASS
+
+from .synthetic import make_sweep, paper_world
+
+#: tier-1 claims whose effect the synthetic world plants (PASS) and reverses (FAIL)
+PLANTED = ["C01", "C02", "C16", "C17", "C18", "C28", "C31", "C35", "C44", "C52", "C56", "C57", "C58",
+           "C66", "C67", "C68", "C69", "C70", "C71", "C77", "C82"]
+#: planted in both worlds (the reversal keeps them)
+BOTH = ["C04", "C46", "C51", "C59", "C64", "C65", "C79"]
+
+
+@pytest.fixture(scope="module")
+def world():
+    return {r.id: r for r in claims.evaluate(paper_world()) if not r.variant}
+
+
+@pytest.fixture(scope="module")
+def flipped_rows():
+    return claims.evaluate(paper_world(flip=True))
+
+
+@pytest.fixture(scope="module")
+def flipped(flipped_rows):
+    return {r.id: r for r in flipped_rows if not r.variant}
+
+
+def test_every_claim_has_a_check():
+    ids = list(claims.META)
+    assert ids == [f"C{i:02d}" for i in range(1, 88)]
+    assert set(claims.REGISTRY) == set(ids)
+
+
+def test_no_check_raises(world, flipped):
+    for rows in (world, flipped):
+        bad = {cid: r.note for cid, r in rows.items() if "check raised" in r.note}
+        assert not bad, bad
+
+
+@pytest.mark.parametrize("cid", PLANTED + BOTH)
+def test_planted_effect_passes(world, cid):
+    r = world[cid]
+    assert r.verdict == PASS, (r.statistic, r.note)
+    assert r.statistic
+
+
+@pytest.mark.parametrize("cid", PLANTED)
+def test_reversed_effect_fails(flipped, cid):
+    r = flipped[cid]
+    assert r.verdict == FAIL, (r.statistic, r.note)
+    assert "FAIL" in r.statistic  # the failing sub-test is named with its numbers
+
+
+def test_nothing_built_is_not_run():
+    rows = claims.evaluate({})
+    assert len(rows) == 87
+    runs = {r.id: r for r in rows}
+    # only the formula / arithmetic checks need no simulation
+    assert {c for c, r in runs.items() if r.verdict != NOT_RUN} <= {"C12", "C39"}
+    assert "fig1 not built" in runs["C01"].note
+    assert "s10 not built" in runs["C79"].note
+
+
+def test_missing_observable_is_not_run_with_its_name():
+    d = paper_world()
+    d["fig1"]["G"] = d["fig1"]["G"].drop_vars("closure_time_capped")
+    r = claims.evaluate_one("C01", d)
+    assert r.verdict == NOT_RUN and "closure_time_capped" in r.note
+    d["s2"]["AD"]["edge_traction_area_rho"] = d["s2"]["AD"]["edge_traction_area_rho"] * np.nan
+    d["s2"]["AD"]["edge_traction_area_rho"].attrs["missing"] = "substrate displacements not recorded"
+    r = claims.evaluate_one("C18", d)
+    assert r.verdict == NOT_RUN and "substrate displacements not recorded" in r.note
+
+
+def test_one_value_grid_is_not_run():
+    d = paper_world()
+    d["fig3"]["AB"] = d["fig3"]["AB"].isel(E_s=[0])
+    r = claims.evaluate_one("C28", d)
+    assert r.verdict == NOT_RUN and "E_s" in r.note
+
+
+def test_too_few_replicates_fails_c01():
+    d = paper_world()
+    d["fig1"]["G"] = d["fig1"]["G"].isel(replicate=slice(0, 4))
+    r = claims.evaluate_one("C01", d)
+    assert r.verdict == FAIL and "< 5" in r.statistic
+
+
+def test_censored_median_does_not_pass_c02():
+    """Most runs censored at t_max = 100 min: the median is only known to be >= 100."""
+    d = {"fig1": {"G": make_sweep("fig1", "G", {"k_p": [0.0, 4.0, 1000.0]}, seed=1)}}
+    g = d["fig1"]["G"]
+    g["closure_time_capped"][:] = 100.0
+    g["censored"][:] = 1
+    r = claims.evaluate_one("C02", d)
+    assert r.verdict == FAIL, r.statistic
+
+
+def test_deterministic(world):
+    """The resampling checks (bootstraps) give the same numbers twice."""
+    ids = ["C31", "C58", "C59", "C60", "C65", "C82"]
+    again = {r.id: r for r in claims.evaluate(paper_world(), ids=ids)}
+    assert [(c, again[c].statistic) for c in ids] == [(c, world[c].statistic) for c in ids]
+
+
+def test_argmin_intermediate_bootstrap_rejects_noise():
+    """Equal closure times at every k_p: no reliable intermediate optimum."""
+    rng = np.random.default_rng(0)
+    g = make_sweep("fig3", "AB", {"E_s": [4.0], "k_p": [0.0, 4.0, 1000.0]}, seed=3)
+    g["closure_time_capped"][:] = 100 + rng.standard_normal(g["closure_time_capped"].shape)
+    r = claims.evaluate_one("C31", {"fig3": {"AB": g}})
+    assert r.verdict == FAIL
+
+
+def test_variant_rows():
+    d = paper_world()
+    d["fig1"]["G__fp_cal"] = make_sweep("fig1", "G", {"k_p": [0.0, 4.0, 1000.0]}, flip=True, n_rep=10, seed=1)
+    rows = claims.evaluate(d, ids=["C01", "C02", "C28"])
+    c01 = [r for r in rows if r.id == "C01"]
+    assert [r.variant for r in c01] == ["", "fp_cal"]
+    assert c01[0].verdict == PASS and c01[1].verdict == FAIL
+    assert "fig1/G__fp_cal" in c01[1].sweeps
+    # claims that do not read fig1/G get no variant row
+    assert not [r for r in rows if r.id == "C28" and r.variant]
+    assert claims.counts(rows)[1][PASS] + claims.counts(rows)[1][FAIL] == 3   # variants not counted
+
+
+def test_report_files(tmp_path, flipped_rows):
+    rows = flipped_rows
+    (tmp_path / "results" / "fig1").mkdir(parents=True)
+    (tmp_path / "results" / "fig1" / "fig1.png").write_bytes(b"")
+    paths = claims.write_report(rows, tmp_path / "results" / "report", figures_dir=tmp_path / "results")
+    with open(paths["csv"]) as fh:
+        table = list(csv.DictReader(fh))
+    assert [t["id"] for t in table if not t["variant"]] == [f"C{i:02d}" for i in range(1, 88)]
+    assert set(table[0]) >= {"id", "panel", "tier", "statement", "statistic", "threshold", "n", "p", "verdict", "note"}
+    c01 = next(t for t in table if t["id"] == "C01")
+    assert c01["verdict"] == FAIL and "median M = 140" in c01["statistic"] and math.isclose(float(c01["p"]), 1.0)
+    page = paths["html"].read_text()
+    assert "../fig1/fig1.png" in page and "<h2 id='fig1'>" in page
+    assert "fig2: no figure drawn" in page          # no png for fig2 in this tree
+    assert "median M = 140" in page                   # a FAIL shows its numbers
+    cnt = claims.counts(rows)[1]
+    assert f"<tr><td>tier 1</td><td>{cnt[PASS]}</td><td>{cnt[FAIL]}</td><td>{cnt[NOT_RUN]}</td>" in page
+    assert not list((tmp_path / "results" / "report").glob("*.tmp-*"))
+
+
+def test_build_report_reads_what_exists(tmp_path):
+    from woundheal.pipeline import write_summary
+
+    res = tmp_path / "results"
+    write_summary({"G": make_sweep("fig1", "G", {"k_p": [0.0, 4.0, 1000.0]}, n_rep=10, seed=1)},
+                  res / "fig1" / "summary.nc")
+    rows = claims.build_report(res)
+    by = {r.id: r for r in rows}
+    assert by["C01"].verdict == PASS
+    assert by["C28"].verdict == NOT_RUN and "fig3 not built" in by["C28"].note
+    assert (res / "report" / "claims.csv").exists() and (res / "report" / "index.html").exists()

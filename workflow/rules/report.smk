@@ -1,0 +1,41 @@
+# The comparison report: every claim of paper-spec.md section 2 checked on the figure summaries
+# (woundheal.claims, docs/claims.md). `snakemake report` reads the figure summaries that exist when
+# the DAG is built, plus those of figures named as targets of the same invocation
+# (`snakemake fig1 fig3 report`); the default target (`all`) waits for every figure.
+# `--config report_figures=fig1,fig3` fixes the list. Claims whose figure is absent are NOT RUN.
+import os
+
+
+def report_figures():
+    chosen = config.get("report_figures")
+    if chosen:
+        chosen = chosen.split(",") if isinstance(chosen, str) else list(chosen)
+        return [f for f in FIGURES if f in chosen]
+    targets = set()
+    settings = getattr(workflow, "dag_settings", None)
+    if settings is not None:
+        targets = {str(t) for t in (getattr(settings, "targets", None) or ())}
+    if not targets or "all" in targets:
+        return list(FIGURES)
+    named = {f for f in FIGURES if f in targets or any(t.startswith(f"results/{f}/") for t in targets)}
+    return [f for f in FIGURES if f in named or os.path.exists(f"results/{f}/summary.nc")]
+
+
+rule claims_report:
+    input:
+        lambda w: [f"results/{f}/summary.nc" for f in report_figures()],
+    output:
+        html=report("results/report/index.html", caption="../report/claims.rst", category="Claims"),
+        csv=report("results/report/claims.csv", caption="../report/claims.rst", category="Claims"),
+    log:
+        "results/logs/report/claims.log",
+    benchmark:
+        "results/benchmarks/report/claims.tsv"
+    script:
+        "../scripts/report.py"
+
+
+rule report:
+    input:
+        rules.claims_report.output.html,
+    localrule: True
