@@ -143,21 +143,26 @@ def run_knob_value(params: Mapping, seeds, out, tissue_cache=None, progress=None
     import xarray as xr
 
     from .params import Params
+    from .mesh import MeshError
     from .simulation import SimulationError, simulate
+    from .tissue import TissueError
 
     p = Params.from_dict(dict(params))
     # load every compiled kernel this configuration uses before timing anything: the first run
     # of a process would otherwise carry the numba cache load (about 1-2 s)
     import dataclasses
 
-    simulate(dataclasses.replace(p, N=20, R=4.0, t_max=min(p.t_max, 0.3), relax_time=0.0), seed=0)
+    try:
+        simulate(dataclasses.replace(p, N=20, R=4.0, t_max=min(p.t_max, 0.3), relax_time=0.0), seed=0)
+    except (SimulationError, TissueError, MeshError):
+        pass
     recs = []
     for s in seeds:
         t0 = time.perf_counter()
         try:
             ds = simulate(p, seed=int(s), tissue_cache=tissue_cache)
             r = _run_record(ds)
-        except SimulationError as e:
+        except (SimulationError, TissueError, MeshError) as e:  # model failures, recorded
             r = dict(tc=math.nan, mean_se=math.nan, wall=time.perf_counter() - t0, steps=-1,
                      t_end=math.nan, area=np.zeros(0), error=str(e).splitlines()[0][:400])
         recs.append(r)
@@ -266,27 +271,32 @@ def plot_accuracy(table, orders=None):
     styles = {"err_tc": ("o", "closure time"), "err_se": ("s", "<SE>"), "err_area": ("^", "max |ΔA/A0|")}
     for ax in axes.flat[len(knobs):]:
         ax.set_visible(False)
+    from matplotlib.ticker import NullFormatter
+
     for ax, knob in zip(axes.flat, knobs):
         sub = table[table.knob == knob]
+        ref = sub[sub.reference]
+        sub = sub[~sub.reference]  # the reference has zero error by definition: named in the title
         floor = 1e-4
         for m, (mk, lab) in styles.items():
             y = np.clip(sub[m].to_numpy(float), floor, None)
-            ax.plot(sub.wall_s, y, mk + "-", ms=4, lw=0.8, label=lab)
+            ax.plot(sub.wall_s, y, mk, ms=5, alpha=0.8, label=lab)
         for _, r in sub.iterrows():
             tag = r.value + (" P" if r.paper else "") + (" D" if r.default and not r.paper else "")
-            tag += " ✗" if r.n_failed else ""
-            ax.annotate(tag, (r.wall_s, max(r.err_tc if np.isfinite(r.err_tc) else floor, floor)),
-                        fontsize=6, xytext=(2, 2), textcoords="offset points")
+            tag += " failed" if r.n_failed else ""
+            y = r.err_tc if np.isfinite(r.err_tc) else (r.err_se if np.isfinite(r.err_se) else floor)
+            ax.annotate(tag, (r.wall_s, max(y, floor)), fontsize=6, xytext=(3, 3), textcoords="offset points")
         ax.set_xscale("log")
         ax.set_yscale("log")
-        title = knob
+        ax.xaxis.set_minor_formatter(NullFormatter())
+        title = f"{knob} (ref {ref.value.iloc[0] if len(ref) else '?'})"
         if orders and knob in orders and np.isfinite(orders[knob].get("err_tc", math.nan)):
-            title += f" (order {orders[knob]['err_tc']:.1f} in t_c)"
+            title += f", order {orders[knob]['err_tc']:.1f} in t_c"
         ax.set_title(title, fontsize=8)
         ax.set_xlabel("wall time per run (s)")
-        ax.set_ylabel("error vs reference")
+        ax.set_ylabel(f"error vs reference (floor {floor:g})")
     axes.flat[0].legend(fontsize=6)
-    fig.suptitle("Speed against accuracy (reference = finest value; ✗ = a seed failed)", fontsize=9)
+    fig.suptitle("Speed against accuracy: error of each setting against the finest (P paper, D default)", fontsize=9)
     return fig
 
 
