@@ -18,6 +18,7 @@ import dataclasses
 import hashlib
 import json
 import os
+import socket
 import zipfile
 from pathlib import Path
 
@@ -50,7 +51,8 @@ def save_tissue(path: Path, st: SimState, diag: dict) -> None:
     arrays = {k: getattr(st, k) for k in _ARRAYS}
     arrays.update({f"s_{k}": np.asarray(getattr(st, k)) for k in _SCALARS})
     arrays["diag"] = np.asarray(json.dumps(diag))
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    # host and pid: unique on a file system shared by cluster nodes
+    tmp = path.with_name(f".{path.name}.{socket.gethostname()}.{os.getpid()}.tmp")
     with open(tmp, "wb") as fh:
         np.savez(fh, **arrays)
     os.replace(tmp, path)

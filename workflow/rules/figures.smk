@@ -22,6 +22,12 @@ for _fig in FIGURES:
                 f"results/logs/{_fig}/render.log",
             benchmark:
                 f"results/benchmarks/{_fig}/render.tsv"
+            threads: 1
+            resources:
+                mem_mb=cluster.FIGURE_MEM_MB,
+                runtime=cluster.FIGURE_RUNTIME_MIN,
+            group:
+                "figure"
             script:
                 "../scripts/render_figure.py"
 

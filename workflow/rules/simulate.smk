@@ -6,6 +6,10 @@
 localrules:
     run_index,
 
+# resource estimates per job from the measured benchmark files (docs/cluster.md); `group:`
+# packs a point's simulations and its summary into one SLURM job (config/profiles/slurm)
+from woundheal import cluster
+
 
 for (_start, _stop), _ids in CHUNKS.items():
     _tag = f"r{_start}-{_stop - 1}"
@@ -29,8 +33,10 @@ for (_start, _stop), _ids in CHUNKS.items():
             f"results/benchmarks/simulate/{{run_id}}.{_tag}.tsv"
         threads: 1
         resources:
-            mem_mb=1500,
-            runtime=30 * (_stop - _start),
+            mem_mb=cluster.simulate_mem(RUN),
+            runtime=cluster.simulate_runtime(RUN, _stop - _start),
+        group:
+            "point"
         script:
             "../scripts/simulate_point.py"
 

@@ -14,8 +14,12 @@ rule summarize_point:
         "results/logs/summarize/{run_id}.log",
     benchmark:
         "results/benchmarks/summarize/{run_id}.tsv"
+    threads: 1
     resources:
-        mem_mb=2000,
+        mem_mb=cluster.summarize_mem(RUN),
+        runtime=cluster.summarize_runtime(RUN),
+    group:
+        "point"
     script:
         "../scripts/summarize_point.py"
 
@@ -31,5 +35,11 @@ rule summarize_figure:
         "results/logs/{figure}/summarize_figure.log",
     benchmark:
         "results/benchmarks/{figure}/summarize_figure.tsv"
+    threads: 1
+    resources:
+        mem_mb=cluster.FIGURE_MEM_MB,
+        runtime=cluster.FIGURE_RUNTIME_MIN,
+    group:
+        "figure"
     script:
         "../scripts/summarize_figure.py"

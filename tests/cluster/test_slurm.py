@@ -1,0 +1,195 @@
+"""The pipeline on a real single-node SLURM (tests/cluster/start_slurm.sh) through
+`--profile config/profiles/slurm`, against the same small grid run locally with `-j2`:
+
+1. the figure and the summaries are identical (netCDF values exactly, PNG pixels);
+2. a SLURM job cancelled mid-run (scancel) is completed by rerunning the same command, without
+   touching the trajectories that had already finished and without a corrupt trajectory.
+
+Skipped, saying why, if SLURM cannot be brought up here (conftest.py)."""
+import re
+import subprocess
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from woundheal import pipeline
+
+from .conftest import (GRID_TARGET, GROUP_POINTS, PROFILE, TEST_FLAGS, kill_group, make_workdir,
+                       snakemake, snakemake_cmd, snakemake_env, squeue, tail)
+
+pytestmark = pytest.mark.slow
+
+# the cancel test packs 3 points per group (4 groups, two at a time on the 2-CPU node), so that
+# the rerun redoes one short group rather than half the grid
+CANCEL_POINTS = 3
+
+
+def slurm_args(points=GROUP_POINTS, targets=(GRID_TARGET,)):
+    """The profile, the test cluster's status interval and job limit, ``points`` per group."""
+    return ["--profile", str(PROFILE), *TEST_FLAGS, "--group-components", f"point={points}",
+            "figure=1", "--", *targets]
+
+
+def assert_same_summary(a: Path, b: Path):
+    """Every group of two figure summaries: same variables, coordinates and values (bitwise,
+    NaN == NaN)."""
+    sa, sb = pipeline.read_summary(a), pipeline.read_summary(b)
+    assert set(sa) == set(sb)
+    for g in sa:
+        da, db = sa[g], sb[g]
+        assert set(da.variables) == set(db.variables), g
+        for v in da.variables:
+            x, y = da[v].values, db[v].values
+            assert x.shape == y.shape and x.dtype == y.dtype, (g, v)
+            if x.dtype.kind == "f":
+                assert np.array_equal(x, y, equal_nan=True), (g, v)
+            else:
+                assert np.array_equal(x, y), (g, v)
+
+
+def png_pixels(path):
+    import matplotlib.image as mpimg
+
+    return mpimg.imread(path)
+
+
+def trajectories(wd: Path) -> dict[Path, tuple[int, int]]:
+    """rep*.nc under results/runs: {path: (inode, mtime_ns)}."""
+    out = {}
+    for f in sorted((wd / "results" / "runs").glob("*/rep*.nc")):
+        st = f.stat()
+        out[f] = (st.st_ino, st.st_mtime_ns)
+    return out
+
+
+def expected_runs(wd: Path) -> list[Path]:
+    cfg = pipeline.load_config(wd / "config" / "config.yaml")
+    rt = pipeline.run_table(cfg, [GRID_TARGET])
+    return [wd / "results" / "runs" / r.run_id / f"rep{k}.nc"
+            for r in rt.itertuples() for k in range(r.n_replicates)]
+
+
+def assert_readable(paths):
+    for f in paths:
+        with xr.open_dataset(f) as ds:
+            assert ds.attrs["run_id"] == f.parent.name, f
+            assert "closure_time" in ds, f
+            ds.load()
+
+
+def test_small_grid_on_slurm_matches_local(slurm, local_grid, tmp_path):
+    wd_local, wall_local = local_grid
+    wd = make_workdir(tmp_path / "grid_slurm")
+    r, wall = snakemake(wd, *slurm_args())
+    out = r.stdout
+    # the jobs really went through SLURM, grouped (12 points at 6 per group, and the figure's two
+    # rules: 3 SLURM jobs for 26 rule jobs), and nothing is left in the queue
+    n_sbatch = out.count("has been submitted with SLURM jobid")
+    assert 2 <= n_sbatch <= 5, out[-4000:]
+    print(f"\nsmall grid ({len(expected_runs(wd))} runs): local -j2 {wall_local:.1f} s, "
+          f"SLURM {wall:.1f} s in {n_sbatch} SLURM jobs ({GROUP_POINTS} points per group)")
+    assert not [j for j in squeue("i", "T") if j["T"] in ("PENDING", "RUNNING")]
+
+    res, res_local = wd / "results", wd_local / "results"
+    assert_same_summary(res / GRID_TARGET / "summary.nc", res_local / GRID_TARGET / "summary.nc")
+    for f in sorted(res_local.glob("runs/*/summary.nc")):
+        g = res / f.relative_to(res_local)
+        with xr.open_dataset(f) as a, xr.open_dataset(g) as b:
+            xr.testing.assert_identical(a.load(), b.load())
+    png, png_local = res / GRID_TARGET / f"{GRID_TARGET}.png", res_local / GRID_TARGET / f"{GRID_TARGET}.png"
+    if png.read_bytes() != png_local.read_bytes():  # metadata may differ; the pixels may not
+        assert np.array_equal(png_pixels(png), png_pixels(png_local))
+
+
+def job_points(wd: Path, jobid: str) -> list[str]:
+    """The run ids of the points a group job runs, from its SLURM log (the job's command line)."""
+    logs = list((wd / ".snakemake" / "slurm_logs").rglob(f"{jobid}.log"))
+    if not logs:
+        return []
+    head = logs[0].read_text(errors="replace")[:20000]
+    cmd = next((ln for ln in head.splitlines() if "--target-jobs" in ln), "")
+    return sorted(set(re.findall(r"run_id=(r[0-9a-f]{10})", cmd)))
+
+
+def wait_for(cond, timeout, what, proc, log):
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < timeout:
+        v = cond()
+        if v:
+            return v
+        if proc.poll() is not None:
+            raise AssertionError(f"snakemake ended (rc {proc.returncode}) before {what}:\n{tail(log)}")
+        time.sleep(0.3)
+    kill_group(proc)
+    raise AssertionError(f"no {what} within {timeout} s:\n{tail(log)}")
+
+
+def test_cancelled_job_is_completed_by_rerun(slurm, local_grid, tmp_path):
+    wd_local, _ = local_grid
+    wd = make_workdir(tmp_path / "grid_cancel")
+    want = expected_runs(wd)
+    # the grid's point summaries (not the figure: one SLURM job less in each invocation)
+    targets = sorted({str(f.parent.relative_to(wd) / "summary.nc") for f in want})
+    log = wd / "snakemake.cancel.out"
+    old = {j["i"] for j in squeue("i")}  # finished jobs of the other test stay listed 10 min
+
+    def jobs():
+        return [j for j in squeue("i", "T") if j["i"] not in old]
+
+    with open(log, "w") as fh:
+        proc = subprocess.Popen(snakemake_cmd(wd, *slurm_args(CANCEL_POINTS, targets)), cwd=wd,
+                                stdout=fh, stderr=subprocess.STDOUT, env=snakemake_env(),
+                                start_new_session=True)
+    try:
+        # a SLURM job mid-run: running, with at least one of its points finished (trajectories and
+        # summary written) and at least one not
+        def running_with_progress():
+            for j in sorted((j for j in jobs() if j["T"] == "RUNNING"), key=lambda j: int(j["i"])):
+                pts = job_points(wd, j["i"])
+                done = [p for p in pts if (wd / "results" / "runs" / p / "summary.nc").exists()]
+                if 1 <= len(done) < len(pts):
+                    return j["i"], done
+            return None
+
+        victim, victim_done = wait_for(running_with_progress, 600, "SLURM job mid-run", proc, log)
+        subprocess.run(["scancel", victim], check=True, timeout=30)
+        at_cancel = trajectories(wd)
+        rc = proc.wait(timeout=900)
+    except BaseException:
+        kill_group(proc)
+        raise
+    text = log.read_text(errors="replace")
+    assert rc != 0, f"the workflow did not notice the cancelled job {victim}:\n{text[-4000:]}"
+    # the plugin reports the group job as failed, naming its SLURM log (<jobid>.log)
+    assert f"SLURM jobid {victim} " in text, text[-4000:]
+    assert "Error in group" in text and f"/{victim}.log" in text.split("Error in group")[-1], text[-4000:]
+
+    # what survived the failed invocation: finished runs of the other jobs
+    before = trajectories(wd)
+    missing = [f for f in want if f not in before]
+    assert missing, "every run finished although a job was cancelled mid-run"
+    assert_readable(before)  # no corrupt trajectory left where Snakemake will not look again
+    # the points the cancelled job had finished are members of a failed group job
+    kept_done = [p for p in victim_done if (wd / "results" / "runs" / p / "rep0.nc") in before]
+    print(f"\ncancelled SLURM job {victim} with {len(at_cancel)}/{len(want)} trajectories on disk, "
+          f"{len(victim_done)} of its points finished; after the failed invocation {len(before)} "
+          f"kept, {len(missing)} to redo; of the cancelled job's finished points {len(kept_done)} "
+          f"kept, {len(victim_done) - len(kept_done)} removed by Snakemake")
+
+    r, wall = snakemake(wd, *slurm_args(CANCEL_POINTS, targets))
+    after = trajectories(wd)
+    assert sorted(after) == sorted(want)
+    # finished runs were not redone: same file (inode) and same modification time
+    assert {f: after[f] for f in before} == before
+    assert_readable(after)
+    leftovers = sorted(p.name for p in (wd / "results" / "runs").glob("*/*.tmp-*"))
+    print(f"rerun: {wall:.1f} s; temporary files left by the killed job: {leftovers or 'none'}")
+    # the completed grid is the local one: every point summary identical
+    for t in targets:
+        with xr.open_dataset(wd / t) as a, xr.open_dataset(wd_local / t) as b:
+            xr.testing.assert_identical(a.load(), b.load())
+    r2, _ = snakemake(wd, "-n", "--", *targets)
+    assert "Nothing to be done" in r2.stdout
