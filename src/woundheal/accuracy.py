@@ -31,6 +31,8 @@ from typing import Any, Mapping
 
 import numpy as np
 
+from .atomic import atomic_write
+
 SERIES_DT = 0.6  # min, resampling step of A(t)
 
 #: knob -> (direction of "finer", resolution length h(value) for the order of convergence)
@@ -184,12 +186,7 @@ def run_knob_value(params: Mapping, seeds, out, tissue_cache=None, progress=None
         coords={"seed": list(map(int, seeds)), "t": ("t", np.arange(n_t) * SERIES_DT, {"units": "min"})},
         attrs={"params": json.dumps(dict(params), sort_keys=True)},
     )
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(f".{out.name}.tmp")
-    out_ds.to_netcdf(tmp)
-    tmp.replace(out)
-    return out
+    return atomic_write(out, out_ds.to_netcdf)
 
 
 # ---------------------------------------------------------------------------------- analysis
@@ -308,19 +305,11 @@ def write_accuracy(study: Mapping, files: Mapping, out_png, out_csv, out_pdf=Non
     import matplotlib.pyplot as plt
 
     table, orders = accuracy_table(study, files)
-    out_csv = Path(out_csv)
-    out_csv.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out_csv.with_name(f".{out_csv.name}.tmp")
-    with open(tmp, "w") as fh:
-        for k, o in orders.items():
-            fh.write(f"# observed order {k}: " + ", ".join(f"{m} {v:.2f}" for m, v in o.items()) + "\n")
-        table.to_csv(fh, index=False)
-    tmp.replace(out_csv)
+    header = "".join(f"# observed order {k}: " + ", ".join(f"{m} {v:.2f}" for m, v in o.items()) + "\n"
+                     for k, o in orders.items())
+    atomic_write(out_csv, lambda tmp: tmp.write_text(header + table.to_csv(index=False)))
     fig = plot_accuracy(table, orders)
     for out in (out_png, out_pdf):
         if out:
-            out = Path(out)
-            tmp = out.with_name(f".{out.stem}.tmp{out.suffix}")
-            fig.savefig(tmp, dpi=150)
-            tmp.replace(out)
+            atomic_write(out, lambda tmp: fig.savefig(tmp, dpi=150))
     plt.close(fig)

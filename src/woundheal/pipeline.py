@@ -33,7 +33,6 @@ import hashlib
 import json
 import logging
 import math
-import os
 import time
 from pathlib import Path
 from typing import Any, Iterable, Mapping
@@ -695,16 +694,9 @@ def _rep_of(path) -> int:
 
 
 def _atomic_netcdf(obj, out, **kw):
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(f"{out.name}.tmp-{os.getpid()}")
-    try:
-        obj.to_netcdf(tmp, **kw)
-        os.replace(tmp, out)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
-    return out
+    from .atomic import atomic_write
+
+    return atomic_write(out, lambda tmp: obj.to_netcdf(tmp, **kw))
 
 
 def _sanitize_attrs(ds):
@@ -859,15 +851,12 @@ def render_figure(figure: str, summary, out_png, out_pdf=None, runs=None, dpi: i
 
     matplotlib.use("Agg")
     from . import figures
+    from .atomic import atomic_write
 
     summ = read_summary(summary) if isinstance(summary, (str, Path)) else summary
     fig = figures.plot(figure, summ, runs=runs)
     for out in [p for p in (out_png, out_pdf) if p]:
-        out = Path(out)
-        out.parent.mkdir(parents=True, exist_ok=True)
-        tmp = out.with_name(f"{out.stem}.tmp-{os.getpid()}{out.suffix}")
-        fig.savefig(tmp, dpi=dpi)
-        os.replace(tmp, out)
+        atomic_write(out, lambda tmp: fig.savefig(tmp, dpi=dpi))
     import matplotlib.pyplot as plt
 
     plt.close(fig)

@@ -17,13 +17,12 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 import json
-import os
-import socket
 import zipfile
 from pathlib import Path
 
 import numpy as np
 
+from .atomic import atomic_write
 from .state import SimState
 
 # bump when make_wounded_tissue changes what it builds: old entries then simply stop matching
@@ -46,16 +45,10 @@ def tissue_key(params, seed: int) -> str:
 
 def save_tissue(path: Path, st: SimState, diag: dict) -> None:
     """Write the state (before a substrate is attached) and its diagnostics atomically."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
     arrays = {k: getattr(st, k) for k in _ARRAYS}
     arrays.update({f"s_{k}": np.asarray(getattr(st, k)) for k in _SCALARS})
     arrays["diag"] = np.asarray(json.dumps(diag))
-    # host and pid: unique on a file system shared by cluster nodes
-    tmp = path.with_name(f".{path.name}.{socket.gethostname()}.{os.getpid()}.tmp")
-    with open(tmp, "wb") as fh:
-        np.savez(fh, **arrays)
-    os.replace(tmp, path)
+    atomic_write(path, lambda tmp: np.savez(tmp, **arrays))
 
 
 def load_tissue(path: Path) -> tuple[SimState, dict]:

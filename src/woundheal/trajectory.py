@@ -8,12 +8,12 @@ from __future__ import annotations
 
 import json
 import math
-import os
 from pathlib import Path
 
 import numpy as np
 
 from .adhesion import bond_energy
+from .atomic import atomic_write
 from .energy import purse_string_energy, tissue_energy
 from .geometry import cell_geometry
 from .motility import PS, purse_string_edges
@@ -274,18 +274,8 @@ def write(ds, path) -> Path:
     """Write ``ds`` to ``path`` atomically (temporary name in the same folder, then rename)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f"{path.name}.tmp-{os.getpid()}")
-    enc = {}
-    for k, v in ds.data_vars.items():
-        if v.ndim >= 2:
-            enc[k] = {"zlib": True, "complevel": 4}
-    try:
-        ds.to_netcdf(tmp, engine="netcdf4", encoding=enc)
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
-    return path
+    enc = {k: {"zlib": True, "complevel": 4} for k, v in ds.data_vars.items() if v.ndim >= 2}
+    return atomic_write(path, lambda tmp: ds.to_netcdf(tmp, engine="netcdf4", encoding=enc))
 
 
 def read(path):

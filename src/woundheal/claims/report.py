@@ -13,6 +13,7 @@ from datetime import datetime, timezone
 from pathlib import Path
 from typing import Iterable, Sequence
 
+from ..atomic import atomic_write
 from ._core import FAIL, NOT_RUN, PASS, VERDICTS, ClaimResult, counts, evaluate, load_summaries
 
 COLUMNS = ("id", "panel", "tier", "statement", "statistic", "threshold", "n", "p", "verdict", "note",
@@ -23,15 +24,7 @@ COLOURS = {PASS: "#1a7f37", FAIL: "#cf222e", NOT_RUN: "#6e7781"}
 
 
 def _atomic_write(path: Path, text: str) -> Path:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f"{path.name}.tmp-{os.getpid()}")
-    try:
-        tmp.write_text(text, encoding="utf-8")
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
-    return path
+    return atomic_write(path, lambda tmp: tmp.write_text(text, encoding="utf-8"))
 
 
 def _p(x) -> str:

@@ -26,6 +26,7 @@ from typing import Callable, Sequence
 
 import numpy as np
 
+from ..atomic import atomic_write  # noqa: F401 - part of this module's API
 from .segment import as_grey
 
 __all__ = ["TrackerInputError", "FrameSource", "open_frames", "read_times", "natural_key",
@@ -346,21 +347,6 @@ def staging_dir(out_dir, overwrite: bool = False):
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
-
-
-def atomic_write(path, writer: Callable[[Path], None]) -> Path:
-    """Call ``writer(tmp_path)`` and rename the result to ``path``; the temp file keeps the
-    extension (writers pick the format from it) and is removed if the writer fails."""
-    path = Path(path)
-    tmp = path.with_name(f".{path.stem}.tmp-{os.getpid()}{path.suffix}")
-    try:
-        writer(tmp)
-        os.replace(tmp, path)
-    except BaseException:
-        if tmp.exists():
-            tmp.unlink()
-        raise
-    return path
 
 
 def write_frame_folder(images, folder, times=None, prefix: str = "frame_", ext: str = ".tif") -> Path:
