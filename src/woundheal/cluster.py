@@ -43,6 +43,8 @@ SAFETY = 2.0              # runtime: a slower CPU, a busy file system
 MEM_SAFETY = 1.5          # memory: measured maxima are per job, the scene sets the size
 FIGURE_MEM_MB = 1000      # summarize_figure / render: small netCDFs, matplotlib
 FIGURE_RUNTIME_MIN = 10
+FIELDS_MEM_MB = 3000      # figure_fields: whole trajectories of a few points, traction grids
+FIELDS_RUNTIME_MIN = 30
 
 
 @lru_cache(maxsize=None)

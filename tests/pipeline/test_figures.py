@@ -80,5 +80,5 @@ def test_heatmap_star_marks_the_row_minimum():
 
 
 def test_unimplemented_figure_says_so():
-    with pytest.raises(NotImplementedError, match="s13"):
-        figures.plot("s13", {})
+    with pytest.raises(NotImplementedError, match="s99"):
+        figures.plot("s99", {})

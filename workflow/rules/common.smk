@@ -6,6 +6,7 @@ from snakemake.utils import validate
 
 from woundheal import pipeline
 from woundheal.figures import IMPLEMENTED
+from woundheal.figures.fields import field_sweeps
 
 validate(config, schema="../schemas/config.schema.yaml")
 try:

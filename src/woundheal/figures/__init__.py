@@ -1,8 +1,9 @@
-"""One module per paper figure, each a function ``plot(summary, runs=None) -> Figure`` from the
+"""One module per paper figure, each a function ``plot(summary, fields=None) -> Figure`` from the
 figure's summary (``{sweep: xarray.Dataset}``, written by
-:func:`woundheal.pipeline.summarize_figure`) to a matplotlib Figure laid out like the paper's
-panels, axes in the paper's units. ``runs`` (trajectory paths) is for figures that need whole
-trajectories (kymographs, snapshots); none of the implemented panels needs it yet.
+:func:`woundheal.pipeline.summarize_figure`) and, for panels drawn from whole trajectories
+(snapshots, kymographs, distributions), its fields (``{"<sweep>/<field>": Dataset}``, written by
+:func:`woundheal.figures.fields.figure_fields`) to a matplotlib Figure laid out like the paper's
+panels, axes in the paper's units.
 
 :data:`IMPLEMENTED` lists the figures with a module; :data:`PANELS` says which of their panels
 are drawn and :data:`MISSING` which are not yet (the workflow builds only the summary for the
@@ -16,10 +17,12 @@ __all__ = ["plot", "IMPLEMENTED", "PANELS", "MISSING"]
 
 #: figure -> panels drawn by its module
 PANELS = {
-    "fig1": "G (log A(t) for k_p = 0, 4, 1000) and the G inset (PS coverage over k_p)",
+    "fig1": "C (snapshots with tractions), D-F (v_r, |v_theta|, T_r kymographs), G (log A(t) for "
+            "k_p = 0, 4, 1000) and the G inset (PS coverage over k_p)",
     "fig2": "A, B, C, D (closure time and <SE> over R and AR), E (concave shapes x mode)",
     "fig3": "A, B (heat maps of t_c and <SE> over E_s x k_p), C (Pearson r per mode), F (mu_eff)",
-    "fig4": "C, D, E (guidance, T1 rate, t_c over p0 x k_p)",
+    "fig4": "A (velocity fields, C and PS), B (P(theta)), C, D, E (guidance, T1 rate, t_c over "
+            "p0 x k_p)",
     "s2": "E (SE(t) per mode), F (t_c against gamma_ps and f_p)",
     "s4": "A (analytic adhesion lifetime), B, C (t_c over E_s, catch / constant), D (duty ratio)",
     "s6": "A-D (mean traction magnitude over the Fig 3A, 2A, 2C, 4C grids)",
@@ -28,26 +31,25 @@ PANELS = {
     "s10": "A, B, E, F (tissue energy, shape index, SE, adhesion energy over time, T1 on/off)",
     "s11": "the pooled scatter of <SE> against t_c",
     "s14": "A, B (t_c against cell count and substrate node density)",
+    "s13": "A-C (C_vv(r) at five times, per mode)",
 }
 #: panels not drawn yet (they need whole trajectories: kymographs, snapshots, distributions)
 MISSING = {
-    "fig1": "C (snapshots with tractions), D-F (v_r, |v_theta|, T_r kymographs)",
     "fig2": "F (curvature against edge speed), F inset, G (wound outlines)",
-    "fig4": "A (velocity fields), B (P(theta))",
     "s2": "A-D (traction maps and kymographs)",
     "s3": "all (bond-angle histograms, snapshots)",
     "s5": "all (wound morphology snapshots)",
     "s9": "all (tissue snapshots over p0)",
     "s10": "C, D (snapshots, T1 on/off)",
-    "s13": "all (C_vv(r) curves)",
     "s15": "all (traction-method maps)",
 }
 IMPLEMENTED = tuple(PANELS)
 
 
-def plot(figure: str, summary, runs=None):
-    """The matplotlib Figure of ``figure`` (a key of :data:`IMPLEMENTED`)."""
+def plot(figure: str, summary, fields=None):
+    """The matplotlib Figure of ``figure`` (a key of :data:`IMPLEMENTED`); ``fields`` defaults to
+    none (the trajectory panels then say so on the canvas)."""
     if figure not in PANELS:
         raise NotImplementedError(f"figure '{figure}' has no module yet (missing: {MISSING.get(figure, 'all')})")
     mod = importlib.import_module(f".{figure}", __name__)
-    return mod.plot(summary, runs=runs)
+    return mod.plot(summary, fields=fields or {})

@@ -192,3 +192,76 @@ def series_band(ax, da, color, label, err="sd", logy=False):
 def mode_of_kp(v):
     v = float(v)
     return "C" if v == 0 else "PS" if v >= 1000 else "M" if v == 4 else None
+
+
+#: colours of a cell's mode in tissue snapshots (0 bulk, 1 crawling, 2 purse-string), as in the
+#: paper's Fig 1C legend
+CELL_MODE_COLORS = {0: "#d9d9d9", 1: "#f4a3a3", 2: "#9bd69b"}
+CELL_MODE_NAMES = {0: "bulk", 1: "crawling", 2: "purse-string"}
+
+
+def draw_tissue(ax, snap, s: int, traction: bool = True, velocity: bool = False,
+                t_scale: float | None = None, v_scale: float | None = None, legend: bool = True):
+    """Draw snapshot ``s`` of a :func:`woundheal.figures.fields.snapshots` dataset: cells as
+    polygons coloured by mode, the purse-string cable (edges of PS cells on the wound) is not
+    drawn separately (the green cells carry it), optional traction arrows (Pa, cell on
+    substrate) and centroid velocities (um/hr). Returns the quiver of the arrows, if any."""
+    from matplotlib.collections import PolyCollection
+    from matplotlib.patches import Patch
+
+    px = snap["poly_x"].values[s]
+    py = snap["poly_y"].values[s]
+    mode = snap["cell_mode"].values[s]
+    polys, cols = [], []
+    for c in range(px.shape[0]):
+        ok = np.isfinite(px[c])
+        if ok.sum() >= 3:
+            polys.append(np.column_stack([px[c][ok], py[c][ok]]))
+            cols.append(CELL_MODE_COLORS.get(int(mode[c]), "white"))
+    ax.add_collection(PolyCollection(polys, facecolors=cols, edgecolors="0.35", linewidths=0.3))
+    q = None
+    if traction and "Tx" in snap:
+        gx, gy = snap["grid_x"].values, snap["grid_y"].values
+        tx, ty = snap["Tx"].values[s], snap["Ty"].values[s]
+        X, Y = np.meshgrid(gx, gy)
+        mag = np.hypot(tx, ty)
+        keep = np.isfinite(mag) & (mag > 0.15 * np.nanmax(mag)) if np.isfinite(mag).any() else mag > 0
+        q = ax.quiver(X[keep], Y[keep], tx[keep], ty[keep], color="tab:blue", angles="xy",
+                      scale_units="xy", scale=t_scale, width=0.003)
+    if velocity:
+        cx, cy = snap["cx"].values[s], snap["cy"].values[s]
+        vx, vy = snap["vx"].values[s], snap["vy"].values[s]
+        ok = np.isfinite(vx) & np.isfinite(vy)
+        q = ax.quiver(cx[ok], cy[ok], vx[ok], vy[ok], color="k", angles="xy", scale_units="xy",
+                      scale=v_scale, width=0.004)
+    allx = px[np.isfinite(px)]
+    ally = py[np.isfinite(py)]
+    if allx.size:
+        ax.set_xlim(allx.min() - 2, allx.max() + 2)
+        ax.set_ylim(ally.min() - 2, ally.max() + 2)
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+    ax.set_title(f"t = {float(snap['time'].values[s]):.0f} min", fontsize=9)
+    if legend:
+        ax.legend(handles=[Patch(facecolor=CELL_MODE_COLORS[k], edgecolor="0.35", label=v)
+                           for k, v in CELL_MODE_NAMES.items()], fontsize=6, loc="lower left",
+                  framealpha=0.8)
+    return q
+
+
+def kymograph(ax, da, time="time", cmap="RdBu_r", symmetric=True, label=""):
+    """Kymograph of ``da`` over (time, r): x = time (min), y = r (um), colour = value."""
+    v = da.transpose(time, "r").values
+    t = da[time].values
+    r = da["r"].values
+    if not np.isfinite(v).any():
+        unavailable(ax, label or da.name, "no finite values")
+        return None
+    lim = np.nanpercentile(np.abs(v), 98) if symmetric else None
+    kw = dict(vmin=-lim, vmax=lim) if symmetric else {}
+    m = ax.pcolormesh(t, r, v.T, cmap=cmap, shading="nearest", **kw)
+    ax.set_xlabel(LABELS["t"])
+    ax.set_ylabel(r"distance from wound centre $r$ ($\mu$m)")
+    plt.colorbar(m, ax=ax, label=label)
+    return m

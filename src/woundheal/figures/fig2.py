@@ -38,7 +38,7 @@ def bars(ax, ds, var, x, hue, order=None, err="sem"):
     ax.legend(fontsize=7)
 
 
-def plot(summary, runs=None):
+def plot(summary, fields=None):
     fig, axes = new_figure(2, 3)
     ab, cd, e = summary.get("AB"), summary.get("CD"), summary.get("E")
     panel_label(axes[0, 0], "A")

@@ -34,7 +34,7 @@ def _stars(p):
     return "***" if p < 0.001 else "**" if p < 0.01 else "*" if p < 0.05 else ""
 
 
-def plot(summary, runs=None):
+def plot(summary, fields=None):
     fig, axes = new_figure(2, 2, w=4.4)
     ab, f = summary.get("AB"), summary.get("F")
     panel_label(axes[0, 0], "A")

@@ -13,7 +13,7 @@ PANELS = (("A", "ts_tissue_energy", "tissue energy (fJ)"),
           ("F", "ts_adhesion_energy", "focal-adhesion energy (fJ)"))
 
 
-def plot(summary, runs=None):
+def plot(summary, fields=None):
     fig, axes = new_figure(2, 2, w=4.4)
     ds = summary.get("AF")
     for ax, (lab, var, ylab) in zip(axes.ravel(), PANELS):

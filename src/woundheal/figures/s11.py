@@ -33,7 +33,7 @@ def pooled(summary):
     return np.array(tc), np.array(se), np.array(lab), np.array(cen, bool)
 
 
-def plot(summary, runs=None):
+def plot(summary, fields=None):
     import matplotlib.pyplot as plt
     from scipy import stats
 

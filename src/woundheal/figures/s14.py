@@ -5,7 +5,7 @@ from __future__ import annotations
 from ._common import TC, lines, new_figure, panel_label
 
 
-def plot(summary, runs=None):
+def plot(summary, fields=None):
     fig, axes = new_figure(1, 2, w=4.2)
     panel_label(axes[0, 0], "A")
     lines(axes[0, 0], summary.get("A"), TC, "N")

@@ -8,7 +8,7 @@ from ._common import LABELS, MODE_COLORS, MODE_NAMES, TC, has, missing_reason, n
     panel_label, rep_err, rep_mean, series_band, unavailable
 
 
-def plot(summary, runs=None):
+def plot(summary, fields=None):
     fig, axes = new_figure(1, 2, w=4.6, h=3.6)
     ax = axes[0, 0]
     panel_label(ax, "E")

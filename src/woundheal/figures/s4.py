@@ -23,7 +23,7 @@ def lifetime_curves(f_uN):
     return 60.0 / slip, 60.0 / printed, np.full_like(f_uN, 60.0 / p.k_off)
 
 
-def plot(summary, runs=None):
+def plot(summary, fields=None):
     fig, axes = new_figure(2, 2, w=4.4)
     ax = axes[0, 0]
     panel_label(ax, "A")

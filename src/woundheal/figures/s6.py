@@ -8,7 +8,7 @@ from ._common import heatmap, new_figure, panel_label
 PANELS = (("A", "E_s"), ("B", "R"), ("C", "AR"), ("D", "p0"))
 
 
-def plot(summary, runs=None):
+def plot(summary, fields=None):
     fig, axes = new_figure(2, 2, w=4.4)
     for ax, (name, row) in zip(axes.ravel(), PANELS):
         panel_label(ax, name)

@@ -7,7 +7,7 @@ from ._common import LABELS, MODE_COLORS, MODE_NAMES, TC, has, missing_reason, n
     panel_label, rep_err, rep_mean, unavailable
 
 
-def plot(summary, runs=None):
+def plot(summary, fields=None):
     fig, axes = new_figure(1, 1, w=4.8, h=3.6)
     ax = axes[0, 0]
     panel_label(ax, "B")

@@ -5,7 +5,7 @@ from __future__ import annotations
 from ._common import TC, heatmap, new_figure, panel_label
 
 
-def plot(summary, runs=None):
+def plot(summary, fields=None):
     fig, axes = new_figure(2, 2, w=4.4)
     ab, cd = summary.get("AB"), summary.get("CD")
     panel_label(axes[0, 0], "A")
