@@ -47,7 +47,11 @@ def make_trajectory(R0=15.0, v=14.0, n_sectors=12, n_rings=5, sub=8, rsub=2, rin
                     frame_min=0.6, t_max_min=360.0, omega=0.0, drift=(0.0, 0.0), centre=(0.0, 0.0),
                     switch_times=None, displacement="gaussian", substrate_every=1,
                     permute_slots=True, t1_events="default", seed=3, pad_vertices=5,
-                    with_geometry=True, with_substrate=True, params=None):
+                    with_geometry=True, with_substrate=True, params=None, clamp=True):
+    """The synthetic trajectory (module docstring). ``displacement(x, y, t_min) -> (ux, uy)``
+    (um) of the node reference positions about ``centre``; ``clamp``: hold the outer lattice
+    ring at u = 0 as the simulator does (A07); False keeps the prescribed field there too, so a
+    linear field stays exactly linear up to the grid edges."""
     rng = np.random.default_rng(seed)
     M = n_sectors * sub
     dt_min = 3.6 / 60.0
@@ -269,13 +273,15 @@ def make_trajectory(R0=15.0, v=14.0, n_sectors=12, n_rings=5, sub=8, rsub=2, rin
         uy = np.zeros((sidx.size, lat.n_nodes))
         for n, f in enumerate(sidx):
             a, b = displacement(x0 - centre[0], y0 - centre[1], time[f])
-            a = np.where(fixed, 0.0, a)
-            b = np.where(fixed, 0.0, b)
+            if clamp:
+                a = np.where(fixed, 0.0, a)
+                b = np.where(fixed, 0.0, b)
             ux[n], uy[n] = a, b
         for f in range(T):
             a, b = displacement(x0 - centre[0], y0 - centre[1], time[f])
-            se[f] = traction.strain_energy(np.where(fixed, 0, a), np.where(fixed, 0, b), lat,
-                                           p.E_s, p.nu, p.h_s, p.grid_spacing)
+            if clamp:
+                a, b = np.where(fixed, 0, a), np.where(fixed, 0, b)
+            se[f] = traction.strain_energy(a, b, lat, p.E_s, p.nu, p.h_s, p.grid_spacing)
         if with_substrate:
             ds.coords["substrate_time"] = ("substrate_time", time[sidx], dict(units="min"))
             put("node_ux", ("substrate_time", "node"), ux.astype(np.float32), "um")
@@ -314,3 +320,56 @@ def analytic_closure_time(R0=15.0, v=14.0, frame_min=0.6, fraction=0.01):
     """First frame time with (R/R0)^2 <= fraction, R = R0 - v t (min)."""
     t_cont = (1 - math.sqrt(fraction)) * R0 / v * 60.0
     return math.ceil(t_cont / frame_min - 1e-9) * frame_min
+
+
+def make_gas_trajectory(n_cells=400, n_frames=12, R=15.0, r_in=20.0, r_out=80.0, side=1.5,
+                        step_um=0.3, frame_min=0.6, seed=11):
+    """A "gas" of ``n_cells`` disjoint square cells (side ``side`` um) scattered uniformly over
+    the annulus r_in < r < r_out around a static circular wound of radius R at the origin (a
+    clockwise 48-gon owned by no cell), each cell doing an independent isotropic Gaussian random
+    walk (``step_um`` per axis per frame). Cell velocities are then isotropic and mutually
+    independent: G = 1/2 and C_vv(r > 0) = 0 in expectation. No substrate, no T1s; the wound
+    never closes (censored, window = t_end)."""
+    rng = np.random.default_rng(seed)
+    p = woundheal.Params(R=R, N=n_cells, output_substrate=False, t_max=(n_frames - 1) * frame_min)
+    rr = np.sqrt(rng.uniform(r_in ** 2, r_out ** 2, n_cells))
+    ph = rng.uniform(-np.pi, np.pi, n_cells)
+    cx = np.empty((n_frames, n_cells))
+    cy = np.empty((n_frames, n_cells))
+    cx[0], cy[0] = rr * np.cos(ph), rr * np.sin(ph)
+    steps = rng.normal(0.0, step_um, (2, n_frames - 1, n_cells))
+    cx[1:] = cx[0] + np.cumsum(steps[0], axis=0)
+    cy[1:] = cy[0] + np.cumsum(steps[1], axis=0)
+    M = 48
+    q = np.arange(M)
+    wx = R * np.cos(-2 * np.pi * q / M)  # clockwise
+    wy = R * np.sin(-2 * np.pi * q / M)
+    h = side / 2
+    corner = np.array([[-h, -h], [h, -h], [h, h], [-h, h]])  # CCW
+    V = M + 4 * n_cells
+    vx = np.empty((n_frames, V))
+    vy = np.empty((n_frames, V))
+    vx[:, :M], vy[:, :M] = wx, wy
+    for k in range(4):
+        vx[:, M + k::4] = cx + corner[k, 0]
+        vy[:, M + k::4] = cy + corner[k, 1]
+    cv = np.full((n_frames, n_cells, 5), -1, np.int64)
+    cv[:, :, :4] = M + 4 * np.arange(n_cells)[:, None] + np.arange(4)[None, :]
+    time = frame_min * np.arange(n_frames)
+    area = np.full(n_frames, 0.5 * M * R * R * math.sin(2 * np.pi / M))
+    ds = xr.Dataset(coords=dict(time=("time", time, dict(units="min"))))
+    ds["wound_area"] = ("time", area, dict(units="um^2"))
+    ds["wound_perimeter"] = ("time", np.full(n_frames, 2 * M * R * math.sin(np.pi / M)), dict(units="um"))
+    ds["wound_centroid_x"] = ("time", np.zeros(n_frames), dict(units="um"))
+    ds["wound_centroid_y"] = ("time", np.zeros(n_frames), dict(units="um"))
+    ds["purse_string_fraction"] = ("time", np.zeros(n_frames), dict(units="1"))
+    ds["vertex_id"] = (("time", "vertex"), np.broadcast_to(np.arange(V), (n_frames, V)).copy(), dict(units="index"))
+    ds["vertex_x"] = (("time", "vertex"), vx, dict(units="um"))
+    ds["vertex_y"] = (("time", "vertex"), vy, dict(units="um"))
+    ds["cell_vertices"] = (("time", "cell", "cell_slot"), cv, dict(units="index"))
+    ds["cell_mode"] = (("time", "cell"), np.zeros((n_frames, n_cells), np.int64), dict(units="1"))
+    wlv = np.broadcast_to(np.arange(M), (n_frames, M)).copy()
+    ds["wound_loop_vertex"] = (("time", "wound_slot"), wlv, dict(units="index"))
+    ds["wound_loop_id"] = (("time", "wound_slot"), np.zeros_like(wlv), dict(units="index"))
+    ds.attrs.update(params=p.to_json(), seed=seed, woundheal_version="synthetic-gas")
+    return ds

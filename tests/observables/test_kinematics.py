@@ -107,3 +107,12 @@ def test_correlation_length_interpolation():
     assert O.correlation_length(cv, 0.45) == pytest.approx(3 * 0.55 / 0.6)  # peak below level
     cv = cv.assign_coords(n_pairs=("r", [3, 50, 50, 50]))
     assert O.correlation_length(cv) == pytest.approx(5.0 + 2 * 0.3 / 0.5)
+    # several leading anti-correlated bins, the second lower than the first (as on a crawling
+    # simulator run): they are skipped, not taken for the peak
+    cv = xr.DataArray([-0.2, -0.21, 0.11, 0.25, 0.2, -0.1], dims="r",
+                      coords={"r": [1.0, 3.0, 5.0, 7.0, 9.0, 11.0]})
+    assert O.correlation_length(cv) == pytest.approx(9.0 + 2 * 0.2 / 0.3)
+    assert O.correlation_length(cv, np.exp(-1)) == pytest.approx(7.0 * (1 - np.exp(-1)) / 0.75)
+    # nothing positive at all: from C_vv(0) = 1 to the first bin
+    cv = xr.DataArray([-0.1, -0.2], dims="r", coords={"r": [1.0, 3.0]})
+    assert O.correlation_length(cv) == pytest.approx(1.0 / 1.1)

@@ -76,3 +76,22 @@ def test_cli_observe(traj, tmp_path, capsys):
     s.close()
     assert not list(tmp_path.glob("*.tmp-*"))
     assert main(["observe", str(tmp_path / "missing.nc")]) == 2
+
+
+def test_headline_states_censoring_and_checks_signs(traj, traj_censored):
+    from woundheal.observables.cli import headline
+
+    s = O.summarize(traj, traction_stride=10)
+    h = headline(s)
+    assert f"closure time {float(traj['closure_time']):.4g} min" in h[0]
+    assert "nN um" in h[0] and "hr-1" in h[0] and "G = 1" in h[0]
+    assert h[1].startswith("signs: finite and physically signed")
+    assert float(s["area_ratio_final"]) <= 0.01 and s["area_ratio_final"].attrs["units"] == "1"
+    c = O.summarize(traj_censored)
+    hc = headline(c)
+    assert "censored (not closed by t_end = 30 min" in hc[0]
+    # the censored fixture records no strain energy: the check says so instead of passing
+    assert "NOT finite" in hc[1] and "mean_strain_energy" in hc[1]
+    bad = s.copy()
+    bad["guidance"] = bad["guidance"] * 0 - 0.2
+    assert "guidance" in headline(bad)[1]

@@ -24,16 +24,16 @@ from .kinematics import (cell_centroids, cell_velocities, circular_variance, cor
                          velocity_correlation, velocity_kymograph)
 from .summary import stack_runs, summarize
 from .topology import leading_edge_count, leading_edge_loss, t1_log, t1_rates
-from .traction_obs import (effective_friction, mean_strain_energy, strain_energy_series,
-                           traction_comparison, traction_field, traction_kymograph,
-                           traction_series)
+from .traction_obs import (direct_traction_field, effective_friction, mean_strain_energy,
+                           strain_energy_series, traction_comparison, traction_field,
+                           traction_kymograph, traction_series)
 
 __all__ = [
     "summarize", "stack_runs", "frames", "Frames", "open_trajectory",
     "wound_area", "area_ratio", "closure_times", "effective_radius", "edge_velocity",
     "purse_string_coverage", "purse_string_coverage_geometric", "closure_timescale", "edge_speed_fit",
     "traction_field", "strain_energy_series", "mean_strain_energy", "traction_series",
-    "effective_friction", "traction_kymograph", "traction_comparison",
+    "effective_friction", "traction_kymograph", "direct_traction_field", "traction_comparison",
     "cell_centroids", "cell_velocities", "velocity_kymograph", "theta_samples", "theta_distribution",
     "guidance", "guidance_all", "circular_variance", "velocity_correlation", "correlation_length",
     "t1_log", "t1_rates", "leading_edge_count", "leading_edge_loss",

@@ -300,9 +300,19 @@ class Frames:
         return float(self.param("E_s")), float(self.param("nu")), float(self.param("h_s"))
 
 
+#: units of the coordinates the observables use, attached where a coordinate has none
+COORD_UNITS = dict(time="min", substrate_time="min", r="um", x="um", y="um", theta="rad",
+                   psi="deg", t_over_tc="1", window="index", node="index", cell="index")
+
+
 def da(values, dims, coords=None, units="1", long_name="", **attrs) -> xr.DataArray:
-    """A DataArray with ``units`` and ``long_name`` attributes."""
-    return xr.DataArray(values, dims=dims, coords=coords, attrs=dict(units=units, long_name=long_name, **attrs))
+    """A DataArray with ``units`` and ``long_name`` attributes (and units on its known
+    coordinates, ``COORD_UNITS``)."""
+    out = xr.DataArray(values, dims=dims, coords=coords, attrs=dict(units=units, long_name=long_name, **attrs))
+    for name in out.coords:
+        if name in COORD_UNITS and "units" not in out[name].attrs:
+            out[name].attrs["units"] = COORD_UNITS[name]
+    return out
 
 
 def time_window(time, lo, hi):

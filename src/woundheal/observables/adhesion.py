@@ -101,12 +101,15 @@ def bond_angle_histogram(samples: xr.Dataset, bin_width: float = 10.0) -> xr.Dat
     return res
 
 
-def bond_angle_fractions(samples: xr.Dataset) -> dict:
-    """Fractions of bonds with psi < 45 deg (normal to the edge) per mode, and sample counts
-    (C20-C22)."""
+def bond_angle_fractions(samples: xr.Dataset) -> xr.Dataset:
+    """Fractions of bonds with psi < 45 deg (close to the radial direction, i.e. normal to a
+    circular edge) per mode, ``crawling_below45`` and ``purse_string_below45`` (1), and the
+    sample counts ``crawling_n``, ``purse_string_n`` (1), as 0-d variables (S3 Fig A-B;
+    C20-C22)."""
     out = {}
     for m, name in ((CRAWL, "crawling"), (PS, "purse_string")):
         p = samples["psi"].values[samples["mode"].values == m]
-        out[f"{name}_below45"] = float(np.mean(p < 45.0)) if p.size else np.nan
-        out[f"{name}_n"] = int(p.size)
-    return out
+        out[f"{name}_below45"] = da(float(np.mean(p < 45.0)) if p.size else np.nan, (), units="1",
+                                    long_name=f"fraction of {name} bonds with psi < 45 deg", figure="S3 Fig A-B")
+        out[f"{name}_n"] = da(int(p.size), (), units="1", long_name=f"{name} bond samples")
+    return xr.Dataset(out)

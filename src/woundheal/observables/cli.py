@@ -25,9 +25,38 @@ def add_subparser(subparsers) -> argparse.ArgumentParser:
     return p
 
 
+def _value(ds, name):
+    return float(ds[name].values) if name in ds else math.nan
+
+
+def headline(ds) -> list[str]:
+    """The four numbers issue 3 asks for (closure time, <SE>, T1 rate, G) with their units, the
+    censoring stated in words, and a check that each is finite and physically signed
+    (t_c > 0, <SE> >= 0, T1 rate >= 0, 0 <= G <= 1)."""
+    tc, se, t1, g = (_value(ds, k) for k in ("closure_time", "mean_strain_energy", "t1_rate", "guidance"))
+    win = _value(ds, "closure_time_capped")
+    if math.isfinite(tc):
+        closure = f"closure time {tc:.4g} min"
+    else:
+        closure = (f"closure time censored (not closed by t_end = {_value(ds, 't_end'):.4g} min, "
+                   f"A/A0 = {_value(ds, 'area_ratio_final'):.3g} there; capped value {win:.4g} min)")
+    lines = [f"headline: {closure}; <SE> = {se:.6g} nN um over [0, {win:.4g}] min; "
+             f"T1 rate = {t1:.4g} hr-1; G = {g:.4g}"]
+    checks = dict(closure_time=math.isfinite(win) and win > 0 and (not math.isfinite(tc) or tc > 0),
+                  mean_strain_energy=math.isfinite(se) and se >= 0,
+                  t1_rate=math.isfinite(t1) and t1 >= 0,
+                  guidance=math.isfinite(g) and 0 <= g <= 1)
+    bad = [k for k, ok in checks.items() if not ok]
+    lines.append("signs: " + ("finite and physically signed (t_c > 0 or censored, <SE> >= 0, T1 rate >= 0, "
+                              "0 <= G <= 1)" if not bad else "NOT finite or wrongly signed: " + ", ".join(bad)))
+    return lines
+
+
 def format_summary(ds) -> str:
-    """One line per observable: name, value, units, and the reason when it is missing."""
+    """A headline (:func:`headline`), then one line per observable: name, value, units, and the
+    reason when it is missing."""
     lines = [f"run seed={ds.attrs.get('seed')} stop_reason={ds.attrs.get('stop_reason', '')}"]
+    lines += headline(ds)
     w = max(len(k) for k in ds.data_vars)
     for k, v in ds.data_vars.items():
         x = v.values.item()

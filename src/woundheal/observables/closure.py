@@ -51,16 +51,17 @@ def closure_times(traj) -> xr.Dataset:
 
 
 def effective_radius(traj) -> xr.DataArray:
-    """R_eff(t) = sqrt(A/pi), um (spec 3.14; C24, C25)."""
+    """R_eff(t) = sqrt(A/pi), um (spec 3.14): the radius whose rate is the edge velocity of
+    Fig 3F (mu_eff) and C24, C25."""
     f = frames(traj)
     return da(np.sqrt(np.maximum(f.area, 0.0) / math.pi), "time", {"time": f.time}, "um",
-              "effective wound radius sqrt(A/pi)")
+              "effective wound radius sqrt(A/pi)", figure="Fig 3F, C24, C25")
 
 
 def central_difference(t, y, half_width: int = 2):
-    """dy/dt by central differences over +-``half_width`` samples; the stencil shrinks near the
-    ends (down to a one-sided first difference at the first and last sample) so that every
-    sample has an estimate."""
+    """dy/dt (units of y per unit of t) by central differences over +-``half_width`` samples; the
+    stencil shrinks near the ends (down to a one-sided first difference at the first and last
+    sample) so that every sample has an estimate. Helper of :func:`edge_velocity` (Fig 3F)."""
     t = np.asarray(t, dtype=float)
     y = np.asarray(y, dtype=float)
     n = t.size
@@ -81,8 +82,8 @@ def central_difference(t, y, half_width: int = 2):
 
 
 def moving_average(y, width: int = 5):
-    """Centred moving average over ``width`` samples (odd), window shrinking at the ends; NaNs
-    are skipped."""
+    """Centred moving average (units of y) over ``width`` samples (odd), window shrinking at the
+    ends; NaNs are skipped. Helper of :func:`edge_velocity` (smoothed v_r of Fig 3F, A28)."""
     y = np.asarray(y, dtype=float)
     n = y.size
     h = width // 2
@@ -119,7 +120,8 @@ def purse_string_coverage(traj) -> xr.DataArray:
 
 def purse_string_coverage_geometric(traj) -> xr.DataArray:
     """Purse-string coverage recomputed from the recorded geometry (wound edges owned by cells
-    with ``cell_mode`` = 2, by length), 1; a check of ``purse_string_fraction``."""
+    with ``cell_mode`` = 2, by length), 1; a check of ``purse_string_fraction`` (Fig 1G inset,
+    C04-C06)."""
     f = frames(traj)
     out = np.full(f.n_frames, np.nan)
     for t in range(f.n_frames):
@@ -139,34 +141,40 @@ def purse_string_coverage_geometric(traj) -> xr.DataArray:
         ps[ok] = f.mode[t, own[ok]] == 2
         tot = el.sum()
         out[t] = el[ps].sum() / tot if tot > 0 else np.nan
-    return da(out, "time", {"time": f.time}, "1", "purse-string coverage (from geometry)")
+    return da(out, "time", {"time": f.time}, "1", "purse-string coverage (from geometry)",
+              figure="Fig 1G inset")
 
 
-def closure_timescale(traj, lo: float = 0.05, hi: float = 1.0) -> float:
-    """Closure time scale tau (min) from a linear fit of ln A(t) over A in [lo, hi] A(0), i.e.
-    A(t) = A(0) exp(-t/tau) (S12 Fig analog, C86). NaN with fewer than 3 frames."""
+def closure_timescale(traj, lo: float = 0.05, hi: float = 1.0) -> xr.DataArray:
+    """Closure time scale tau (min, 0-d) from a linear fit of ln A(t) over A in [lo, hi] A(0),
+    i.e. A(t) = A(0) exp(-t/tau) (the S12 Fig analog of the experiments' time scale, C86). NaN
+    with fewer than 3 frames in the range or a non-decreasing area."""
     f = frames(traj)
     a = f.area / f.area[0]
     m = (a >= lo) & (a <= hi) & (a > 0)
-    if m.sum() < 3:
-        return np.nan
-    slope = np.polyfit(f.time[m], np.log(a[m]), 1)[0]
-    return float(-1.0 / slope) if slope < 0 else np.nan
+    tau = np.nan
+    if m.sum() >= 3:
+        slope = np.polyfit(f.time[m], np.log(a[m]), 1)[0]
+        tau = float(-1.0 / slope) if slope < 0 else np.nan
+    return da(tau, (), units="min", long_name=f"tau of A(t) = A(0) exp(-t/tau), fit over A in [{lo:g}, {hi:g}] A(0)",
+              figure="S12 Fig, C86")
 
 
 def edge_speed_fit(traj, skip_min: float = 3.0, lo: float = 0.05):
     """Linear fit R_eff(t) = R0 - v t over A in [lo, 1] A(0) after the first ``skip_min`` min
-    (C24: crawling closes at a roughly constant edge speed). Returns (v um/hr, R^2)."""
+    (C24, the constant crawling edge speed behind Fig 1G and S5 Fig A). Returns the pair
+    (v, R^2) as 0-d DataArrays: v in um/hr (> 0 while closing), R^2 in 1."""
     f = frames(traj)
     R = np.sqrt(np.maximum(f.area, 0.0) / math.pi)
     a = f.area / f.area[0]
     m = (a >= lo) & (f.time >= skip_min)
-    if m.sum() < 3:
-        return np.nan, np.nan
-    th = f.t_hr[m]
-    coef = np.polyfit(th, R[m], 1)
-    res = R[m] - np.polyval(coef, th)
-    ss = np.sum((R[m] - R[m].mean()) ** 2)
-    r2 = 1.0 - np.sum(res ** 2) / ss if ss > 0 else np.nan
-    return float(-coef[0]), float(r2)
-
+    v = r2 = np.nan
+    if m.sum() >= 3:
+        th = f.t_hr[m]
+        coef = np.polyfit(th, R[m], 1)
+        res = R[m] - np.polyval(coef, th)
+        ss = np.sum((R[m] - R[m].mean()) ** 2)
+        v = float(-coef[0])
+        r2 = float(1.0 - np.sum(res ** 2) / ss) if ss > 0 else np.nan
+    return (da(v, (), units="um hr-1", long_name="closing speed -dR_eff/dt of the linear fit", figure="C24"),
+            da(r2, (), units="1", long_name="R^2 of the linear R_eff(t) fit", figure="C24"))

@@ -1,6 +1,7 @@
-"""Wound and cell geometry: local wound-edge curvature (Menger, at arc length +-s) and normal
-velocity (Fig 2F; C55, C58-C60), the curvature-sensing per-cell curvature of A17 (Fig 2G, S7
-Fig; C62), wound shape descriptors (circularity, roughness, second-moment aspect ratio,
+"""Wound and cell geometry: the two wound-edge curvatures, a discrete-geometry one (Menger, at
+arc length +-s, per wound vertex) with the local normal velocity (Fig 2F; C55, C58-C60), and
+the inscribed-circle one of the curvature-sensing rule (per wound cell, A17; Fig 2G, S7 Fig;
+C62), wound shape descriptors (circularity, roughness, second-moment aspect ratio,
 fraction of perimeter with kappa < 0; Fig 2G, S5 Fig; C23, C54, C63), cell shape index and
 tissue energy (S9 Fig, S10 Fig A-B; C73, C77, C78).
 
@@ -24,9 +25,11 @@ __all__ = ["loop_curvature", "edge_velocity_curvature", "cell_wound_curvature", 
 
 
 def loop_curvature(x, y, s: float = 3.0):
-    """Signed Menger curvature (1/um) at each vertex of one closed wound loop (x, y), from the
-    points at arc length -s, 0, +s (spec 3.14, s = 3 um), and each vertex's share of the
-    perimeter (um)."""
+    """Signed Menger curvature (1/um) at each vertex of one closed wound loop (x, y) in um, the
+    discrete-geometry curvature of Fig 2F (spec 3.14): the inverse radius of the circle through
+    the points at arc length -s, 0, +s (s = 3 um), > 0 where the wound is locally convex (a
+    circle of radius R gives +1/R for either orientation of the loop); and each vertex's share
+    of the perimeter (um). Returns (kappa, weight) arrays."""
     return K.menger_curvature(np.ascontiguousarray(x, dtype=np.float64),
                               np.ascontiguousarray(y, dtype=np.float64), float(s))
 
@@ -144,8 +147,10 @@ def _segments(own, start):
 
 def cell_wound_curvature(traj) -> xr.DataArray:
     """Per-cell wound curvature kappa_i of the curvature-sensing rule (A17; Fig 2G, S7 Fig,
-    C62), 1/um over (time, cell): the signed inverse radius of the circle through the two end
-    points of the cell's wound segment and the point at half its arc length (convex > 0).
+    C62), 1/um over (time, cell): the paper's "inverse of the radius of a circle inscribed to
+    that cell edge" (Methods), made concrete as the signed inverse radius of the circle through
+    the two end points of the cell's wound segment and the point at half its arc length
+    (convex > 0, a circular wound of radius R gives +1/R).
     0 for a segment of one edge; NaN for non-wound cells and for a cell owning a whole loop (no
     end points). A cell with several segments gets their length-weighted mean, as the
     simulator's rule does."""
@@ -189,8 +194,9 @@ def cell_wound_curvature(traj) -> xr.DataArray:
 
 
 def polygon_moments(x, y):
-    """(signed area, int x dA, int y dA, int x^2 dA, int xy dA, int y^2 dA) of a polygon,
-    about the origin (signs follow the orientation)."""
+    """(signed area um^2, int x dA um^3, int y dA um^3, int x^2 dA, int xy dA, int y^2 dA um^4)
+    of a polygon (vertices in um), about the origin (signs follow the orientation); behind the
+    second-moment aspect ratio of :func:`wound_shape` (S5 Fig, C54)."""
     x = np.asarray(x, dtype=float)
     y = np.asarray(y, dtype=float)
     xn, yn = np.roll(x, -1), np.roll(y, -1)
@@ -205,7 +211,8 @@ def polygon_moments(x, y):
 
 
 def convex_hull_perimeter(x, y) -> float:
-    """Perimeter (um) of the convex hull of points (monotone chain)."""
+    """Perimeter (um) of the convex hull of points (um; monotone chain); P_hull of the edge
+    roughness in :func:`wound_shape` (C23, C63)."""
     return float(K.hull_perimeter(np.ascontiguousarray(x, dtype=np.float64),
                                   np.ascontiguousarray(y, dtype=np.float64)))
 

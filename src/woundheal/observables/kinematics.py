@@ -49,7 +49,8 @@ def cell_velocities(traj, delta: int = 1) -> xr.Dataset:
 
 def radial_components(x, y, vx, vy, cx, cy):
     """(r, v_r, v_theta) of vectors (vx, vy) at points (x, y) about centre (cx, cy):
-    r_hat outward, theta_hat = z x r_hat."""
+    r_hat outward, theta_hat = z x r_hat (spec section 0); r in the units of x, the components
+    in those of v (Fig 1D-E kymographs)."""
     dx = x - cx
     dy = y - cy
     r = np.hypot(dx, dy)
@@ -118,13 +119,16 @@ def velocity_kymograph(traj, by: str = "centre", bin_width: float = 2.0, r_max=N
 
 
 def signed_angle(ux, uy, vx, vy):
-    """Signed angle (rad, in (-pi, pi]) from vector u to vector v (CCW positive)."""
+    """Signed angle (rad, in (-pi, pi]) from vector u to vector v (CCW positive); theta of
+    Fig 4A-B when u = c_w - c_i and v = v_i."""
     th = np.arctan2(ux * vy - uy * vx, ux * vx + uy * vy)
     return np.where(th <= -np.pi, np.pi, th)
 
 
 def guidance_from_arrays(x, y, vx, vy, cx, cy) -> float:
-    """Fraction of cells with v . (c_w - c) > 0 (1), over finite, non-zero velocities."""
+    """Guidance G (1, float) of one set of cells at (x, y) um with velocities (vx, vy) about the
+    wound centre (cx, cy): the fraction with v . (c_w - c) > 0 over finite, non-zero velocities
+    (Fig 4C; the array form of :func:`guidance`)."""
     d = (cx - x) * vx + (cy - y) * vy
     ok = np.isfinite(d) & ((vx != 0) | (vy != 0))
     return float(np.mean(d[ok] > 0)) if ok.any() else np.nan
@@ -162,8 +166,8 @@ def theta_samples(traj, within: float = 30.0, cells: str = "near", delta: int = 
 
 
 def theta_bin_index(theta, n_bins: int = 24):
-    """Bin of each angle for n_bins bins centred on k 2pi/n_bins (so one bin is centred on
-    theta = 0 and one on +-pi)."""
+    """Bin index (0 .. n_bins-1) of each angle (rad) for n_bins bins centred on k 2pi/n_bins (so
+    one bin is centred on theta = 0 and one on +-pi); the binning of P(theta), Fig 4B."""
     w = 2 * np.pi / n_bins
     return np.mod(np.round(np.asarray(theta) / w).astype(np.int64), n_bins)
 
@@ -183,32 +187,41 @@ def theta_distribution(theta, n_bins: int = 24) -> xr.DataArray:
               "probability density of theta", figure="Fig 4B", n_samples=int(theta.size))
 
 
-def circular_variance(theta) -> float:
-    """1 - |<exp(i theta)>| (1); 0 for a delta peak, 1 for a uniform distribution (C65)."""
+def circular_variance(theta) -> xr.DataArray:
+    """Circular variance 1 - |<exp(i theta)>| of angles ``theta`` (rad), 0-d, units 1: 0 for a
+    delta peak, 1 for a uniform distribution (the width of P(theta) in Fig 4B; C65)."""
     theta = np.asarray(theta, dtype=float)
     theta = theta[np.isfinite(theta)]
-    if theta.size == 0:
-        return np.nan
-    return float(1.0 - np.hypot(np.cos(theta).mean(), np.sin(theta).mean()))
+    cv = float(1.0 - np.hypot(np.cos(theta).mean(), np.sin(theta).mean())) if theta.size else np.nan
+    return da(cv, (), units="1", long_name="circular variance of theta", figure="Fig 4B, C65")
 
 
-def guidance(traj, within: float = 30.0, delta: int = 1) -> float:
-    """Collective guidance G = fraction of samples with v_i . (c_w - c_i) > 0, i.e. the
-    integral of P(theta) over (-pi/2, pi/2) (1), over cells within ``within`` um of the wound
-    boundary and frames in [0, t_c] (Fig 4C; C66, C67; spec A29)."""
+def _guidance(th, long_name):
+    g = float(np.mean(np.abs(th) < np.pi / 2)) if th.size else np.nan
+    return da(g, (), units="1", long_name=long_name, figure="Fig 4C", n_samples=int(th.size))
+
+
+def guidance(traj, within: float = 30.0, delta: int = 1) -> xr.DataArray:
+    """Collective guidance G (0-d, units 1, in [0, 1]; 1/2 for undirected motion, 1 when every
+    cell moves toward the wound) = fraction of samples with v_i . (c_w - c_i) > 0, i.e. the
+    integral of P(theta) over (-pi/2, pi/2), over cells within ``within`` um of the wound
+    boundary and frames in [0, t_c] (t_end if censored) (Fig 4C; C66, C67; spec A29).
+    ``n_samples`` attribute: the (cell, frame) samples behind it."""
     th = theta_samples(traj, within=within, cells="near", delta=delta)["theta"].values
-    return float(np.mean(np.abs(th) < np.pi / 2)) if th.size else np.nan
+    return _guidance(th, f"guidance G, cells within {within:g} um of the wound")
 
 
-def guidance_all(traj, delta: int = 1) -> float:
-    """Guidance G over all cells not on the tissue's outer boundary (1; spec 3.14)."""
+def guidance_all(traj, delta: int = 1) -> xr.DataArray:
+    """Guidance G (0-d, units 1) over all cells not on the tissue's outer boundary (Fig 4C
+    variant; spec 3.14)."""
     th = theta_samples(traj, cells="all", delta=delta)["theta"].values
-    return float(np.mean(np.abs(th) < np.pi / 2)) if th.size else np.nan
+    return _guidance(th, "guidance G, all cells off the outer boundary")
 
 
 def velocity_correlation_arrays(x, y, vx, vy, bin_width: float = 2.0, n_bins: int = 50):
-    """Pair sums for C_vv of one frame: (sum of v_i.v_j per bin over pairs i < j, pair counts
-    per bin, sum of |v|^2, number of velocities). Non-finite velocities are dropped."""
+    """Pair sums for C_vv (S13 Fig) of one frame, positions in um, velocities in any unit u:
+    (sum of v_i.v_j per ``bin_width``-um bin over pairs i < j (u^2), pair counts per bin, sum of
+    |v|^2 (u^2), number of velocities). Non-finite velocities are dropped."""
     ok = np.isfinite(x) & np.isfinite(y) & np.isfinite(vx) & np.isfinite(vy)
     x, y, vx, vy = (np.ascontiguousarray(a[ok], dtype=np.float64) for a in (x, y, vx, vy))
     num = np.zeros(n_bins)
@@ -268,13 +281,14 @@ def velocity_correlation(traj, targets=(0.1, 0.3, 0.5, 0.7, 0.9), half_window: f
     return res
 
 
-def correlation_length(cvv: xr.DataArray, level: float = 0.0, min_pairs: int = 20) -> float:
-    """Distance r (um) at which C_vv(r) drops to ``level`` (0: zero crossing xi; 1/e: xi_1/e;
-    C26), by linear interpolation between bin centres.
+def correlation_length(cvv: xr.DataArray, level: float = 0.0, min_pairs: int = 20) -> xr.DataArray:
+    """Distance r (um, 0-d DataArray) at which C_vv(r) drops to ``level`` (0: zero crossing xi;
+    1/e: xi_1/e; S13 Fig, C26), by linear interpolation between bin centres.
 
-    The search starts at the first local maximum of C_vv over r > 0: below one cell diameter
-    the few close centroid pairs (small cells around a T1) are often anti-correlated, and a
-    literal "first crossing" would report that sub-cellular distance. If the curve is already at or below
+    The search starts at the first local maximum of C_vv over r > 0 after the leading bins with
+    C_vv <= 0: below one cell diameter the few close centroid pairs (small cells around a T1)
+    are often anti-correlated, and a literal "first crossing" would report that sub-cellular
+    distance. If the curve is already at or below
     ``level`` at its peak, the length is interpolated from C_vv(0) = 1 (a velocity with itself).
     Bins with fewer than ``min_pairs`` pairs are skipped when the DataArray carries
     ``n_pairs``. NaN if the curve never drops to ``level``."""
@@ -284,15 +298,23 @@ def correlation_length(cvv: xr.DataArray, level: float = 0.0, min_pairs: int = 2
     if "n_pairs" in cvv.coords:
         ok &= np.asarray(cvv["n_pairs"].values) >= min_pairs
     if not ok.any():
-        return np.nan
+        return _length(np.nan, level)
     c = np.r_[1.0, c[ok]]
     r = np.r_[0.0, r[ok]]
-    p = 1  # first local maximum over r > 0 (a global argmax could pick a sparse far bin)
+    # the leading anti-correlated bins (C_vv <= 0) are skipped before climbing to the first
+    # local maximum; a global argmax could pick a sparse far bin
+    pos = np.nonzero(c[1:] > 0)[0]
+    p = 1 + int(pos[0]) if pos.size else 1
     while p + 1 < c.size and c[p + 1] > c[p]:
         p += 1
     below = np.nonzero(c[p:] <= level)[0]
     if below.size == 0:
-        return np.nan
+        return _length(np.nan, level)
     k = p + below[0]
     j = 0 if k == p else k - 1
-    return float(r[j] + (c[j] - level) / (c[j] - c[k]) * (r[k] - r[j]))
+    return _length(float(r[j] + (c[j] - level) / (c[j] - c[k]) * (r[k] - r[j])), level)
+
+
+def _length(value, level):
+    return da(value, (), units="um", long_name=f"distance where C_vv(r) falls to {level:.3g}",
+              figure="S13 Fig, C26")

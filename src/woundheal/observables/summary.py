@@ -53,7 +53,10 @@ def _at(t, y, when):
 
 def summarize(trajectory, law: str = "paper", h_g: float | None = None, traction_stride: int = 1,
               traction: bool = True) -> xr.Dataset:
-    """Every scalar observable of one run (see the module docstring and docs/observables.md).
+    """Every scalar observable of one run as a Dataset of 0-d variables, each with ``units``,
+    ``long_name`` and the paper ``figure`` (or claim) it serves (every sweep figure: Fig 1G,
+    2A-E, 3A-C/F, 4C-E, S4-S14 Figs; the variables and their units are listed in
+    docs/observables.md). Times min, energies nN um, tractions Pa, rates per hr.
 
     ``law``: stress law of the traction observables ("paper", used by the figures, spec A27);
     ``h_g``: traction grid spacing (um; default the run's ``grid_spacing``);
@@ -79,9 +82,11 @@ def summarize(trajectory, law: str = "paper", h_g: float | None = None, traction
     for k, v in closure.closure_times(f).data_vars.items():
         out[k] = v
     put("t_end", c["t_end"], "min", "last recorded time")
-    put("closure_timescale", closure.closure_timescale(f), "min",
+    put("area_ratio_final", float(f.area[-1] / f.area[0]) if f.n_frames else np.nan, "1",
+        "A(t_end)/A(0): how far a censored run got", "Fig 1G")
+    put("closure_timescale", float(closure.closure_timescale(f)), "min",
         "tau of A(t) = A(0) exp(-t/tau), fit over A in [0.05, 1] A(0)", "S12 Fig, C86")
-    v_fit, r2 = closure.edge_speed_fit(f)
+    v_fit, r2 = (float(x) for x in closure.edge_speed_fit(f))
     put("edge_speed", v_fit, "um hr-1", "linear-fit closing speed of R_eff over A in [0.05, 1] A(0)", "C24")
     put("edge_speed_r2", r2, "1", "R^2 of the R_eff linear fit", "C24")
     cov = closure.purse_string_coverage(f).values
@@ -100,10 +105,10 @@ def summarize(trajectory, law: str = "paper", h_g: float | None = None, traction
             put("mean_strain_energy", np.nan, "nN um", "<SE>", miss=TO.NO_SUBSTRATE)
         else:
             mse = TO.mean_strain_energy(f, law, h_g, src)
-            put("mean_strain_energy", mse["value"], "nN um",
+            put("mean_strain_energy", float(mse["value"]), "nN um",
                 "time-averaged substrate strain energy <SE> over [0, t_c]" + flag,
-                "Fig 2B, 2D, 3B, S8 B/D, S11 Fig", source=mse["source"], window_min=mse["window"],
-                censored=int(mse["censored"]))
+                "Fig 2B, 2D, 3B, S8 B/D, S11 Fig", source=mse.attrs["source"],
+                window_min=float(mse["window"]), censored=int(mse["censored"]))
     else:
         put("mean_strain_energy", np.nan, "nN um", "<SE>", miss=TO.NO_SUBSTRATE)
 
@@ -158,8 +163,8 @@ def summarize(trajectory, law: str = "paper", h_g: float | None = None, traction
             tv[f"traction_azimuthal_cv_{sfx}"] = _at(t, ser["azimuthal_cv"].values, frac * win)
         if f.has_geometry:
             mu = TO.effective_friction(f, law, h_g, traction_stride)
-            tv["mu_eff"], tv["mu_eff_ratio"] = mu["mu_eff"], mu["ratio"]
-            tv["mu_eff_n_frames"], tv["mean_edge_force_r"] = mu["n_frames"], mu["mean_F_r"]
+            tv["mu_eff"], tv["mu_eff_ratio"] = float(mu["mu_eff"]), float(mu["ratio"])
+            tv["mu_eff_n_frames"], tv["mean_edge_force_r"] = int(mu["n_frames"]), float(mu["mean_F_r"])
             cmp = TO.traction_comparison(f, laws=("paper", "network"), h_g=h_g)
             for lw in ("paper", "network"):
                 sub = cmp.sel(law=lw)
@@ -184,12 +189,12 @@ def summarize(trajectory, law: str = "paper", h_g: float | None = None, traction
     if f.has_geometry:
         th = kinematics.theta_samples(f)["theta"].values
         kv["guidance"] = float(np.mean(np.abs(th) < np.pi / 2)) if th.size else np.nan
-        kv["guidance_all"] = kinematics.guidance_all(f)
-        kv["theta_circular_variance"] = kinematics.circular_variance(th)
+        kv["guidance_all"] = float(kinematics.guidance_all(f))
+        kv["theta_circular_variance"] = float(kinematics.circular_variance(th))
         kv["theta_backward_fraction"] = float(np.mean(np.abs(th) > 0.75 * np.pi)) if th.size else np.nan
         cvv = kinematics.velocity_correlation(f, windows=[(0.1, 0.5)]).isel(window=0)
-        kv["correlation_length"] = kinematics.correlation_length(cvv, 0.0)
-        kv["correlation_length_1e"] = kinematics.correlation_length(cvv, float(np.exp(-1)))
+        kv["correlation_length"] = float(kinematics.correlation_length(cvv, 0.0))
+        kv["correlation_length_1e"] = float(kinematics.correlation_length(cvv, float(np.exp(-1))))
     for k, (u, ln, fig) in kin.items():
         put(k, kv[k], u, ln, fig, miss=None if f.has_geometry else NO_GEOMETRY)
 
@@ -203,10 +208,10 @@ def summarize(trajectory, law: str = "paper", h_g: float | None = None, traction
             out[k].attrs.setdefault("figure", "Fig 4D, C68-C70")
     if f.has_geometry:
         le = topology.leading_edge_loss(f)
-        put("leading_edge_cells_initial", le["initial"], "1", "leading-edge cells at t = 0", "S12 Fig, C86")
-        put("leading_edge_fractional_loss", le["fractional_loss"], "1",
+        put("leading_edge_cells_initial", int(le["initial"]), "1", "leading-edge cells at t = 0", "S12 Fig, C86")
+        put("leading_edge_fractional_loss", float(le["fractional_loss"]), "1",
             "fraction of initial leading-edge cells off the edge at A = 0.2 A(0)", "S12 Fig, C86",
-            reached=int(le["reached"]), time_min=le["time"])
+            reached=int(le["reached"]), time_min=float(le["time"]))
     else:
         n0 = float(f.ds["n_wound_cells"].values[0]) if "n_wound_cells" in f.ds else np.nan
         put("leading_edge_cells_initial", n0, "1", "leading-edge cells at t = 0", "S12 Fig, C86")
@@ -241,11 +246,12 @@ def summarize(trajectory, law: str = "paper", h_g: float | None = None, traction
     av = dict(crawling_below45=np.nan, purse_string_below45=np.nan, crawling_n=0, purse_string_n=0)
     if f.has_geometry and "vertex_bond_fx" in f.ds:
         av = adhesion.bond_angle_fractions(adhesion.bond_angles(f))
-    put("psi_below45_crawling", av["crawling_below45"], "1",
-        "fraction of crawling leading-edge bonds with psi < 45 deg", "S3 Fig A, C20", miss=gm, n=av["crawling_n"])
-    put("psi_below45_purse_string", av["purse_string_below45"], "1",
+    put("psi_below45_crawling", float(av["crawling_below45"]), "1",
+        "fraction of crawling leading-edge bonds with psi < 45 deg", "S3 Fig A, C20", miss=gm,
+        n=int(av["crawling_n"]))
+    put("psi_below45_purse_string", float(av["purse_string_below45"]), "1",
         "fraction of purse-string leading-edge bonds with psi < 45 deg", "S3 Fig B, C21, C22", miss=gm,
-        n=av["purse_string_n"])
+        n=int(av["purse_string_n"]))
 
     # ------------------------------------------------------------------ claim reductions
     # sufficient statistics and small distributions that let woundheal.claims pool samples over
@@ -268,6 +274,9 @@ def summarize(trajectory, law: str = "paper", h_g: float | None = None, traction
 N_THETA_BINS = 24
 #: (kappa, v_n) sufficient statistics per run: pooled least squares over replicates is exact
 VN_KAPPA_STATS = ("n", "sum_k", "sum_v", "sum_kk", "sum_kv", "sum_vv", "n_neg", "sum_v_neg", "n_pos", "sum_v_pos")
+#: units of each statistic: kappa in 1/um, v_n in um/hr (kappa v_n in 1/hr)
+VN_KAPPA_UNITS = dict(n="1", sum_k="um-1", sum_v="um hr-1", sum_kk="um-2", sum_kv="hr-1", sum_vv="um2 hr-2",
+                      n_neg="1", sum_v_neg="um hr-1", n_pos="1", sum_v_pos="um hr-1")
 THETA_CENTRES_DEG = np.sort(np.where(np.arange(N_THETA_BINS) * 15.0 > 180.0, np.arange(N_THETA_BINS) * 15.0 - 360.0,
                                      np.arange(N_THETA_BINS) * 15.0))
 CLAIM_REDUCTIONS = (("edge_traction_area_rho", "edge_traction_area_p", "kappa_q25", "kappa_q75")
@@ -335,16 +344,18 @@ def _claim_reductions(f, out: dict, ser, gm):
         if k.size:
             q = (float(np.percentile(k, 25)), float(np.percentile(k, 75)))
     for key in VN_KAPPA_STATS:
-        put(f"vn_kappa_{key}", vals[key], "mixed", f"(kappa, v_n) sample statistic {key} (t <= 0.7 t_c)",
+        put(f"vn_kappa_{key}", vals[key], VN_KAPPA_UNITS[key], f"(kappa, v_n) sample statistic {key} (t <= 0.7 t_c)",
             "Fig 2F, C58-C60", miss=gm)
     put("kappa_q25", q[0], "um-1", "25th percentile of the wound-vertex curvature samples", "C59", miss=gm)
     put("kappa_q75", q[1], "um-1", "75th percentile of the wound-vertex curvature samples", "C59", miss=gm)
 
 
 def stack_runs(summaries, dims=("k_p",)) -> xr.Dataset:
-    """Combine run summaries into one Dataset over the swept parameter ``dims`` and
+    """Combine run summaries (units kept per variable) into one Dataset over the swept
+    parameter ``dims`` and
     ``replicate`` (each summary must carry those as 0-d coordinates, as :func:`summarize`
-    gives them). Missing grid cells become NaN."""
+    gives them), the grid that every sweep figure (Fig 1G, 2, 3, 4, S4-S14) plots. Missing grid
+    cells become NaN."""
     parts = []
     for s in summaries:
         s = s.drop_vars("seed", errors="ignore")

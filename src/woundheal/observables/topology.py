@@ -46,8 +46,9 @@ def _reversal_pairs(t, kind, va, vb, cells, window):
 
 
 def t1_log(traj, reversal_steps: int = 10) -> xr.Dataset:
-    """The T1 event log with a ``reversal_of`` column: the index of the event this one undoes
-    or is undone by (within ``reversal_steps`` steps), -1 otherwise (spec 3.14 "net" T1s)."""
+    """The T1 event log over ``t1_event`` (time min, kind, vertex ids) with a ``reversal_of``
+    column: the index of the event this one undoes or is undone by (within ``reversal_steps``
+    steps), -1 otherwise (spec 3.14 "net" T1s); the events behind the rates of Fig 4D."""
     f = frames(traj)
     ds = f.ds
     if "t1_time" not in ds:
@@ -153,11 +154,12 @@ def leading_edge_count(traj) -> xr.DataArray:
     return da(n, "time", {"time": f.time}, "1", "leading-edge cells", figure="S12 Fig")
 
 
-def leading_edge_loss(traj, at_fraction: float = 0.2) -> dict:
-    """Leading-edge cell loss (C86): ``initial`` count, ``fractional_loss`` = (initial
-    leading-edge cells no longer on the edge) / initial, measured at the first frame with
-    A <= ``at_fraction`` A(0) (``reached`` = False if the wound never got there; then at the
-    last frame), and ``removal_t1s`` = wound-removal T1s before that time."""
+def leading_edge_loss(traj, at_fraction: float = 0.2) -> xr.Dataset:
+    """Leading-edge cell loss by intercalation (S12 Fig analog, C86), a Dataset of 0-d
+    variables: ``initial`` leading-edge cells (1), ``fractional_loss`` = (initial leading-edge
+    cells no longer on the edge) / initial (1), measured at the first frame with
+    A <= ``at_fraction`` A(0) (``reached`` = 0 if the wound never got there; then at the last
+    frame), that frame's ``time`` (min), and ``removal_t1s`` = wound-removal T1s up to it (1)."""
     f = frames(traj)
     f.require_geometry()
     t_at = first_crossing(f.time, f.area, at_fraction)
@@ -171,5 +173,10 @@ def leading_edge_loss(traj, at_fraction: float = 0.2) -> dict:
         tt = np.asarray(f.ds["t1_time"].values)
         kk = np.asarray(f.ds["t1_kind"].values)
         rem = int(((kk == 1) & (tt <= f.time[k] + 1e-9)).sum())
-    return dict(initial=n0, fractional_loss=lost / n0 if n0 else np.nan, reached=reached,
-                time=float(f.time[k]), removal_t1s=rem)
+    vals = dict(initial=(n0, "1", "leading-edge cells at t = 0"),
+                fractional_loss=(lost / n0 if n0 else np.nan, "1",
+                                 f"fraction of the initial leading-edge cells off the edge at A = {at_fraction:g} A(0)"),
+                reached=(np.int8(reached), "1", f"1 if A reached {at_fraction:g} A(0)"),
+                time=(float(f.time[k]), "min", "time of the measurement"),
+                removal_t1s=(rem, "1", "wound-removal T1s up to that time"))
+    return xr.Dataset({k: da(v, (), units=u, long_name=ln, figure="S12 Fig, C86") for k, (v, u, ln) in vals.items()})

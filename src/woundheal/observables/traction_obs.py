@@ -29,7 +29,8 @@ from ._frames import da, frames, time_window, trapezoid_mean
 from .closure import edge_velocity
 
 __all__ = ["NO_SUBSTRATE", "traction_field", "strain_energy_series", "mean_strain_energy",
-           "traction_series", "effective_friction", "traction_kymograph", "traction_comparison"]
+           "traction_series", "effective_friction", "traction_kymograph", "direct_traction_field",
+           "traction_comparison"]
 
 PA = 1e3  # Pa per kPa (= per nN/um^2)
 NO_SUBSTRATE = "substrate displacements not recorded (output_substrate was false)"
@@ -74,7 +75,9 @@ def traction_field(traj, time=None, law: str = "paper", h_g: float | None = None
     ``time`` (min; scalar or list; None = every stored frame), over (time, y, x): displacement
     ux, uy (um), strain exx, eyy, exy (1), stress sxx, syy, sxy (Pa), traction Tx, Ty (Pa,
     cell on substrate), strain-energy density U (Pa), and ``under_tissue`` (cell index under the
-    grid point, -1 outside). Fig 1C, S2 Fig A, S15 Fig A."""
+    grid point, -1 outside). Fig 1C, S2 Fig A, S15 Fig A. ``law``: "paper" (the stress law the
+    figures use) or "network" (the spring lattice's own; spec A27). The grid is computed only
+    at the frames asked for."""
     f = frames(traj)
     if not f.has_substrate:
         raise ValueError(NO_SUBSTRATE)
@@ -145,18 +148,27 @@ def strain_energy_series(traj, law: str = "paper", h_g: float | None = None,
 
 
 def mean_strain_energy(traj, law: str = "paper", h_g: float | None = None,
-                       source: str = "auto") -> dict:
+                       source: str = "auto") -> xr.Dataset:
     """Time-averaged strain energy <SE> = (1/T) int_0^T SE dt (nN um; Methods Eq.; Fig 2B/D,
     3B, S8 B/D, S11 Fig), trapezoid rule over the frames with SE, T = t_c; for a censored run
-    T = t_end (= t_max) and ``censored`` is True (spec A27, A32). Returns dict(value, window
-    (min), censored, source)."""
+    T = t_end (= t_max) and ``censored`` is 1 (spec A27, A32). ``law="paper"`` is the law the
+    figures use (spec A27). Returns a Dataset of 0-d variables ``value`` (nN um), ``window``
+    (min) and ``censored`` (1); the ``source`` attribute says whether the recorded series or the
+    displacements were used."""
     f = frames(traj)
     se = strain_energy_series(f, law, h_g, source)
     win = f.closure["window"]
     t = se["time"].values
     m = time_window(t, 0.0, win)
-    return dict(value=trapezoid_mean(t[m], se.values[m]), window=win,
-                censored=f.closure["censored"], source=se.attrs["source"])
+    src = se.attrs["source"]
+    out = xr.Dataset(dict(
+        value=da(trapezoid_mean(t[m], se.values[m]), (), units="nN um",
+                 long_name="time-averaged substrate strain energy <SE>", figure="Fig 2B, 2D, 3B, S8 B/D, S11 Fig",
+                 source=src, law=law),
+        window=da(float(win), (), units="min", long_name="averaging window T (t_c, or t_end if censored)"),
+        censored=da(np.int8(f.closure["censored"]), (), units="1", long_name="1 if the run did not close")))
+    out.attrs.update(source=src, law=law)
+    return out
 
 
 # ------------------------------------------------------------------------ per-frame tractions
@@ -236,10 +248,16 @@ def _radial(x, y, vx, vy, cx, cy):
 
 def traction_series(traj, law: str = "paper", h_g: float | None = None, stride: int = 1,
                     times=None, centre: str = "current", window: bool = True) -> xr.Dataset:
-    """Per-frame traction reductions at the stored substrate frames (every ``stride``-th, or the
-    frames nearest to ``times`` min), within [0, t_c] when ``window``: see ``_SERIES_META``
-    for the variables (mean |T|, edge and band T_r, F_r, C19 mean squares, C10 localisation and
-    azimuthal CV, SE). Cached per (law, h_g, stride, times, centre, window) on the trajectory."""
+    """Per-frame traction reductions over ``time`` at the stored substrate frames (every
+    ``stride``-th, or the frames nearest to ``times`` min), within [0, t_c] when ``window``
+    (Fig 1F, Fig 3F, S2 Fig B/E, S6 Fig; C10, C16-C19, C85). Variables (``_SERIES_META``;
+    tractions cell on substrate, T_r outward > 0 about c_w(t) unless ``centre`` says otherwise):
+    ``mean_abs_T`` (Pa, S6 Fig), ``edge_T_r``, ``edge_T_theta`` (Pa, under the wound-edge cells,
+    Fig 1F), ``F_r`` (nN, Fig 3F), ``band_T_r`` (Pa, 10-30 um from the edge), the C19 mean squares
+    ``edge_band_ms_T_r``, ``edge_band_ms_T_theta`` (Pa^2), the C10 ``localisation`` and
+    ``azimuthal_cv`` (1), ``strain_energy`` (nN um, S2 Fig E), and ``frame`` (index into
+    ``time``). ``law="paper"`` is the figures' law (spec A27). Cached per (law, h_g, stride,
+    times, centre, window) on the trajectory."""
     f = frames(traj)
     if not f.has_substrate:
         raise ValueError(NO_SUBSTRATE)
@@ -261,22 +279,31 @@ def traction_series(traj, law: str = "paper", h_g: float | None = None, stride: 
 
 
 def effective_friction(traj, law: str = "paper", h_g: float | None = None, stride: int = 1,
-                       v_min: float = 1.0) -> dict:
+                       v_min: float = 1.0) -> xr.Dataset:
     """Effective substrate friction (Fig 3F; C35-C37; spec A28): mu_eff = <F_r / v_r> over
     frames in [0, t_c] with |v_r| > ``v_min`` um/hr, F_r the net radial traction force under
-    the current wound-edge cells (nN) and v_r = dR_eff/dt smoothed over 5 frames (um/hr).
-    Units nN hr/um; positive = resistive (purse-string), negative = assistive (crawling).
-    Also ``ratio`` = <F_r>/<v_r> over the same frames, ``n_frames``, ``mean_F_r`` (nN) and
-    ``mean_v_r`` (um/hr)."""
+    the current wound-edge cells (nN, cell on substrate, outward > 0) and v_r = dR_eff/dt
+    smoothed over 5 frames (um/hr). Units nN hr/um; positive = resistive (purse-string),
+    negative = assistive (crawling). Returns a Dataset of 0-d variables ``mu_eff`` and
+    ``ratio`` = <F_r>/<v_r> (nN hr/um), ``n_frames`` (1), ``mean_F_r`` (nN) and ``mean_v_r``
+    (um/hr), over the same frames."""
     f = frames(traj)
     ser = traction_series(f, law, h_g, stride)
     v = edge_velocity(f, smooth=True).values[ser["frame"].values]
     F = ser["F_r"].values
     ok = np.isfinite(F) & np.isfinite(v) & (np.abs(v) > v_min)
-    if not ok.any():
-        return dict(mu_eff=np.nan, ratio=np.nan, n_frames=0, mean_F_r=np.nan, mean_v_r=np.nan)
-    return dict(mu_eff=float(np.mean(F[ok] / v[ok])), ratio=float(F[ok].mean() / v[ok].mean()),
-                n_frames=int(ok.sum()), mean_F_r=float(F[ok].mean()), mean_v_r=float(v[ok].mean()))
+    vals = dict(mu_eff=np.nan, ratio=np.nan, n_frames=0, mean_F_r=np.nan, mean_v_r=np.nan)
+    if ok.any():
+        vals = dict(mu_eff=float(np.mean(F[ok] / v[ok])), ratio=float(F[ok].mean() / v[ok].mean()),
+                    n_frames=int(ok.sum()), mean_F_r=float(F[ok].mean()), mean_v_r=float(v[ok].mean()))
+    meta = dict(mu_eff=("nN hr um-1", f"effective friction <F_r / v_r> (|v_r| > {v_min:g} um/hr)"),
+                ratio=("nN hr um-1", "<F_r> / <v_r> over the same frames"),
+                n_frames=("1", "frames used"),
+                mean_F_r=("nN", "mean net radial traction force under the wound-edge cells"),
+                mean_v_r=("um hr-1", "mean smoothed dR_eff/dt"))
+    out = xr.Dataset({k: da(vals[k], (), units=u, long_name=ln, figure="Fig 3F") for k, (u, ln) in meta.items()})
+    out.attrs.update(law=law, v_min_um_per_hr=v_min, figure="Fig 3F", claims="C35-C37")
+    return out
 
 
 def traction_kymograph(traj, by: str = "centre", bin_width: float = 2.0, r_max=None,
@@ -286,7 +313,9 @@ def traction_kymograph(traj, by: str = "centre", bin_width: float = 2.0, r_max=N
     points under the tissue (Fig 1F, S2 Fig B-D; spec 3.14), over (time, r) at the stored
     substrate frames in [0, t_c]. ``by="centre"``: r = distance from the wound centre
     (``centre="auto"``: c_w(0) for circles, c_w(t) otherwise); ``by="boundary"``: r = distance
-    from the wound boundary. 2-um bins by default; coordinate = bin centre."""
+    from the wound boundary. 2-um bins by default; coordinate = bin centre. T_r > 0 outward
+    (cell on substrate: crawling edges pull outward, purse-string cables inward). ``law``:
+    "paper" (the figures' law) or "network" (spec A27)."""
     f = frames(traj)
     if not f.has_substrate:
         raise ValueError(NO_SUBSTRATE)
@@ -336,6 +365,73 @@ def traction_kymograph(traj, by: str = "centre", bin_width: float = 2.0, r_max=N
 
 # ------------------------------------------------------------------------ method comparison
 
+def direct_traction_field(traj, time=None, law: str = "paper", h_g: float | None = None) -> xr.Dataset:
+    """The three traction fields of S15 Fig at the lattice nodes, over (time, node), in Pa, at
+    the stored substrate frames nearest ``time`` (min; scalar or list; None = every stored
+    frame). All are the force per area the **cells exert on the substrate** (spec section 0,
+    A27), so the three can be compared component by component:
+
+    - ``Tx_grid, Ty_grid`` (S15 Fig B): the paper's grid method (``law``; "paper" is the law
+      the figures use, "network" the spring lattice's own, spec A27) carried from the grid to
+      the node reference positions by bilinear interpolation; NaN outside the grid.
+    - ``Tx_direct, Ty_direct`` (S15 Fig C): -(net spring force on the node) / (node area
+      1/rho), read straight off the simulator's nonlinear springs; NaN on the fixed outer ring,
+      whose spring force is the clamp's reaction. With node friction it includes the node drag.
+    - ``Tx_bond, Ty_bond`` (S15 Fig C cross-check, needs ``vertex_node`` and
+      ``vertex_bond_fx/fy``): the focal-adhesion forces on each node / node area; equal to the
+      direct tractions when the substrate is quasi-static (spec 3.14).
+
+    Also ``under_tissue`` (1 where the node's current position is inside a cell, the C09 node
+    set) and the node coordinates ``x0, y0`` (um, reference). Summing a component times the
+    node area (``node_area_um2`` attribute) gives a force in pN (1 Pa um^2 = 1 pN)."""
+    f = frames(traj)
+    if not f.has_substrate:
+        raise ValueError(NO_SUBSTRATE)
+    h = _hg(f, h_g)
+    sel = _select_substrate_frames(f, time)
+    E_s, nu, h_s = f.substrate_constants()
+    lat = f.lattice
+    x0, y0 = lat.reference_positions()
+    n = lat.n_nodes
+    names = ("Tx_grid", "Ty_grid", "Tx_direct", "Ty_direct", "Tx_bond", "Ty_bond")
+    data = {k: np.full((sel.size, n), np.nan) for k in names}
+    under = np.zeros((sel.size, n), np.int8)
+    has_bonds = f.has_geometry and "vertex_node" in f.ds and "vertex_bond_fx" in f.ds
+    for j, s in enumerate(sel):
+        t = int(f.substrate_frames[s])
+        ux, uy = f.displacement(s)
+        g = TR.grid_fields(ux, uy, lat, E_s, nu, h_s, h, law)
+        data["Tx_grid"][j] = PA * TR.sample_grid(g["Tx"], g["x"], g["y"], x0, y0)
+        data["Ty_grid"][j] = PA * TR.sample_grid(g["Ty"], g["x"], g["y"], x0, y0)
+        tx, ty = TR.direct_tractions(ux, uy, lat, E_s, h_s)
+        data["Tx_direct"][j], data["Ty_direct"][j] = PA * tx, PA * ty
+        if has_bonds:
+            bx, by = TR.bond_tractions(f.ds["vertex_node"].values[t], f.ds["vertex_bond_fx"].values[t],
+                                       f.ds["vertex_bond_fy"].values[t], lat)
+            data["Tx_bond"][j], data["Ty_bond"][j] = PA * bx, PA * by
+        if f.has_geometry:
+            under[j] = K.points_in_cells(x0 + ux, y0 + uy, f.cv[t], f.vx[t], f.vy[t]) >= 0
+    c = {"time": f.time[f.substrate_frames[sel]], "node": np.arange(n)}
+    ln = dict(Tx_grid=f"grid-method traction x at the node ({law} law)",
+              Ty_grid=f"grid-method traction y at the node ({law} law)",
+              Tx_direct="direct spring-mesh traction x, -(net spring force)/node area",
+              Ty_direct="direct spring-mesh traction y, -(net spring force)/node area",
+              Tx_bond="bond-force traction x, sum of adhesion forces on the node / node area",
+              Ty_bond="bond-force traction y, sum of adhesion forces on the node / node area")
+    fig = dict(Tx_grid="S15 Fig B", Ty_grid="S15 Fig B", Tx_direct="S15 Fig C", Ty_direct="S15 Fig C",
+               Tx_bond="S15 Fig C", Ty_bond="S15 Fig C")
+    out = xr.Dataset({k: da(data[k], ("time", "node"), c, "Pa", ln[k] + " (cell on substrate)", figure=fig[k])
+                      for k in names})
+    out["under_tissue"] = da(under, ("time", "node"), c, "1",
+                             "1 if the node's current position is inside a cell (C09 node set)")
+    out = out.assign_coords(x0=("node", x0), y0=("node", y0))
+    out["x0"].attrs.update(units="um", long_name="node reference position x")
+    out["y0"].attrs.update(units="um", long_name="node reference position y")
+    out.attrs.update(law=law, grid_spacing_um=h, node_area_um2=TR.node_area(lat),
+                     bonds_recorded=int(has_bonds), figure="S15 Fig B-C", claim="C09")
+    return out
+
+
 def traction_comparison(traj, times=(30.0, 36.0, 42.0), laws=("paper", "network"),
                         h_g: float | None = None, threshold: float = 0.1) -> xr.Dataset:
     """S15 Fig / claim C09: grid tractions carried to the lattice nodes by bilinear
@@ -344,7 +440,9 @@ def traction_comparison(traj, times=(30.0, 36.0, 42.0), laws=("paper", "network"
     stored substrate frames nearest ``times`` (min), for each stress law. Variables over
     (law, time): ``rel_rms`` ||T_B - T_C||/||T_C||, ``r_x``, ``r_y`` (Pearson per component),
     ``n_nodes``; and, law-independent, ``bond_rel_rms``: the direct spring tractions against the
-    bond forces spread to nodes (they differ by the node drag, spec A27). All 1."""
+    bond forces spread to nodes (they differ by the node drag, spec A27). All are ratios, units 1.
+    The figures use the paper's law (spec A27); C09 asks which of the two laws agrees better
+    with the springs."""
     f = frames(traj)
     if not f.has_substrate:
         raise ValueError(NO_SUBSTRATE)
