@@ -6,6 +6,8 @@
 #   snakemake --report results/report.html
 #   snakemake -j2 accuracy            # speed against accuracy per resolution knob (docs/accuracy.md)
 #   snakemake report                  # the claims report (results/report/index.html) from the figures built
+#   snakemake -j2 videos              # S1-S6 Video (results/videos/s1.mp4 ...; video_s1 ... for one)
+#   snakemake s12                     # real time-lapses tracked (results/tracker/) beside the simulated A(t)
 # The logic lives in woundheal.pipeline (tested without Snakemake); see docs/pipeline.md.
 from snakemake.utils import min_version
 
@@ -18,13 +20,16 @@ report: "workflow/report/workflow.rst"
 
 
 include: "workflow/rules/common.smk"
+include: "workflow/rules/tracker.smk"
 
 
 rule all:
     input:
         "results/runs/index.tsv",
         [t for f in FIGURES for t in figure_targets(f)],
+        s12_targets(),
         "results/report/index.html",
+        lambda wildcards: video_files(),  # S1-S6 Video (workflow/rules/videos.smk)
     default_target: True
 
 
@@ -33,3 +38,4 @@ include: "workflow/rules/summarize.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/report.smk"
 include: "workflow/rules/accuracy.smk"
+include: "workflow/rules/videos.smk"

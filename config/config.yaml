@@ -43,6 +43,32 @@ scene_defaults:
 # time series kept in the per-run summaries, resampled every `series_dt` minutes
 series_dt: 0.6
 
+# Real microscopy time-lapses (issue 6; docs/tracker.md, "Pipeline"; target `s12`): every
+# sub-folder of `data` is one dataset, listed when the workflow is parsed, tracked by rule
+# track_wound into results/tracker/<dataset>/ and drawn by render_s12 beside the simulated A(t)
+# of Fig 1G in units of tau (results/s12/). A relative `data` is taken from the repository root;
+# a missing folder means no tracker jobs (logged). Runs at every scale (about a minute in all,
+# independent of the scale). `options`: track_dataset keywords for every dataset; `datasets`:
+# per sub-folder, from its README (times in minutes; `frames` picks frames from several files).
+tracker:
+  enabled: true
+  data: ../shared/data/wound_images
+  options: {bin: 1}
+  datasets:
+    nu_scratchanalyseg_brightfield:     # 11 frames 1 h apart (README); pixel size not stated
+      label: "NU brightfield scratch (1 h)"
+      interval: 60
+      modality: brightfield
+    cellprofiler_example_wound_phase:   # 0 h and 24 h (file names); pixel size not stated
+      label: "CellProfiler phase scratch (0, 24 h)"
+      times: [0, 1440]
+      modality: phase
+    embl_htm_screen_brightfield:        # two 2-frame stacks sharing frame 0000 -> 0000, 0001, 0002;
+      label: "EMBL brightfield scratch (frames)"   # interval and pixel size not stated
+      frames: [A3ROI2_Slow_t0000_t0001.tif, "A3ROI2_Slow_t0000_t0002.tif[1]"]
+      modality: brightfield
+  exclude: []
+
 modes:
   C: {k_p: 0.0}
   PS: {k_p: 1000.0}
@@ -280,3 +306,59 @@ scales:
     keep_dims: [mode, adhesion, t1, k_p]
     max_replicates: 5
     held: {t_max: 120.0}
+
+# Videos S1-S6 (docs/pipeline.md, "Videos"; `snakemake -j2 videos`, or `video_s1` ... `video_s6`):
+# each video is a list of panels played on a common clock, each panel replicate 0 of a run the
+# figures already simulate with geometry: `sweep: <figure>/<sweep>` plus `select` (one value per
+# swept key, matched against the sweep's paper-scale grid), or explicit `params` of a run that
+# exists. At a reduced scale a selected point that a thinned grid dropped is simulated for the
+# video alone. `tractions`: draw traction arrows where the run stored substrate displacements.
+videos:
+  format: auto          # mp4 when an ffmpeg binary is found, else gif; or force mp4 / gif
+  fps: 12
+  max_frames: 150       # frames subsampled evenly over the longest panel (150 at 12 fps = 12.5 s)
+  dpi: 100
+  panel_size: 4.0       # inches per panel (x dpi = 400 px)
+  view_radii: 2.5       # half-width of the view, in initial wound radii (0 = whole tissue)
+  arrow_spacing: 3.0    # um between traction arrows
+  s1:
+    title: "S1 Video: mixed crawling and purse-string (k_p = 4 /hr)"
+    tractions: true
+    panels:
+      - {sweep: fig1/CF, label: "mixed, k_p = 4 /hr"}
+  s2:
+    title: "S2 Video: pure purse-string (k_p = 1000 /hr)"
+    tractions: true
+    panels:
+      - {sweep: s2/AD, select: {mode: PS}, label: "purse-string, k_p = 1000 /hr"}
+  s3:
+    title: "S3 Video: pure crawling (k_p = 0)"
+    tractions: true
+    panels:
+      - {sweep: s2/AD, select: {mode: C}, label: "crawling, k_p = 0"}
+  s4:
+    title: "S4 Video: circular (AR = 1) and elliptical (AR = 4) wounds of equal area"
+    tractions: false
+    columns: 3
+    panels:
+      - {sweep: fig4/AB, select: {mode: C}, label: "circle, crawling"}
+      - {sweep: fig4/AB, select: {mode: PS}, label: "circle, purse-string"}
+      - {sweep: fig4/AB, select: {mode: M}, label: "circle, mixed"}
+      - {sweep: s5/AC, select: {mode: C}, label: "AR = 4, crawling"}
+      - {sweep: s5/AC, select: {mode: PS}, label: "AR = 4, purse-string"}
+      - {sweep: s5/AC, select: {mode: M}, label: "AR = 4, mixed"}
+  s5:
+    title: "S5 Video: concave wound (flower, epsilon = 0.2)"
+    tractions: false
+    columns: 2
+    panels:
+      - {sweep: fig2/FG, select: {mode: C}, label: "crawling"}
+      - {sweep: fig2/FG, select: {mode: PS}, label: "purse-string"}
+      - {sweep: fig2/FG, select: {mode: M}, label: "mixed"}
+      - {sweep: fig2/FG, select: {mode: CS}, label: "curvature sensing"}
+  s6:
+    title: "S6 Video: tissue fluidity, p0 = 2.6 (left) and 4.6 (right), k_p = 4 /hr"
+    tractions: false
+    panels:
+      - {sweep: fig4/CDE, select: {p0: 2.6, k_p: 4.0}, label: "p0 = 2.6 (solid-like)"}
+      - {sweep: fig4/CDE, select: {p0: 4.6, k_p: 4.0}, label: "p0 = 4.6 (fluid-like)"}

@@ -84,3 +84,28 @@ def test_a_step_too_large_for_the_protrusion_stops_with_the_dt_to_use():
                                               r"these forces; try dt <= "):
         woundheal.simulate(Params(dt=72.0, k_p=0.0, t_max=10.0, **SMALL), seed=1)
 
+
+
+# ---- the full-run corner table (woundheal.extremes; `snakemake -j2 accuracy`)
+def test_corner_table_covers_every_corner_at_both_motility_ends():
+    from woundheal import extremes
+
+    jobs = extremes.jobs()
+    assert len(jobs) == 2 * len(extremes.CORNERS) and len(set(jobs)) == len(jobs)
+    # every corner of the issue is there (E_s, p0, v0, R, AR, concave shape, k_off, gamma_ps, f_p, catch)
+    keys = {k for c in extremes.CORNERS.values() for k in c}
+    assert {"E_s", "P0", "v0", "R", "AR", "flower_eps", "k_off", "gamma_ps", "f_p", "adhesion"} <= keys
+
+
+def test_run_corner_reports_both_steps_and_errors(tmp_path):
+    from woundheal import extremes
+
+    row = extremes.run_corner("R 5 um", 0.0, extra=dict(N=30, t_max=1.0, relax_time=2.0),
+                              tissue_cache=tmp_path, log=lambda *_: None)
+    assert row["status"] == row["status_half"] == "censored"
+    assert row["n_steps"] == 17 and row["n_steps_half"] == 34
+    assert abs(row["d_area_end"]) < 0.03 and row["energies_finite"]
+    # a corner that cannot be built is a row with the error, not a crash
+    bad = extremes.run_corner("R 30 um", 0.0, extra=dict(N=30, t_max=1.0, relax_time=2.0),
+                              tissue_cache=tmp_path, log=lambda *_: None)
+    assert bad["status"] == "error" and "wound" in bad["message"].lower()

@@ -24,16 +24,17 @@ __all__ = ["cell_energy", "cell_forces", "purse_string_energy", "purse_string_fo
 
 @njit(cache=True)
 def cell_energy(cells, cell_n, x, y, K, A0, Gamma, gamma):
-    """Total Eq. 1 energy sum_i K (A_i - A0)^2 + Gamma P_i^2 + gamma P_i (nN um)."""
+    """Total Eq. 1 energy sum_i K (A_i - A0)^2 + Gamma P_i^2 + gamma P_i (nN um); extruded cells
+    (empty loops) contribute nothing."""
     A, P, _, _ = cell_geometry(cells, cell_n, x, y)
-    return np.sum(K * (A - A0) ** 2 + Gamma * P * P + gamma * P)
+    return np.sum(np.where(cell_n > 0, K * (A - A0) ** 2 + Gamma * P * P + gamma * P, 0.0))
 
 
 @njit(cache=True)
 def tissue_energy(cells, cell_n, x, y, K, A0, Gamma, P0):
-    """sum_i K (A_i - A0)^2 + Gamma (P_i - P0)^2 (nN um; A40)."""
+    """sum_i K (A_i - A0)^2 + Gamma (P_i - P0)^2 (nN um; A40) over the cells still in the tissue."""
     A, P, _, _ = cell_geometry(cells, cell_n, x, y)
-    return np.sum(K * (A - A0) ** 2 + Gamma * (P - P0) ** 2)
+    return np.sum(np.where(cell_n > 0, K * (A - A0) ** 2 + Gamma * (P - P0) ** 2, 0.0))
 
 
 @njit(cache=True)

@@ -183,7 +183,7 @@ def check_mesh(cells, cell_n, x, y, alive, where: str = "") -> None:
         raise MeshError(f"mesh invariant broken{(' ' + where) if where else ''}: "
                         f"{kinds.get(code, code)} (cell {cell})")
     for i in range(cell_n.shape[0]):
-        if not cell_is_simple(cells, cell_n, x, y, i):
+        if cell_n[i] > 0 and not cell_is_simple(cells, cell_n, x, y, i):
             raise MeshError(f"mesh invariant broken{(' ' + where) if where else ''}: cell {i} is "
                             "not a simple polygon with positive area")
 
@@ -196,6 +196,8 @@ def _check_topology(cells, cell_n, alive):
     keys = {}
     for i in range(nc):
         n = cell_n[i]
+        if n == 0:
+            continue  # an extruded cell (empty loop)
         if n < 3:
             return 0 * (1 << 32) + i
         for k in range(n):

@@ -100,6 +100,11 @@ class Params:
     t1: bool = _f(True, "-", doc="T1 transitions on (S10 Fig switches them off)", kind="bool")
     L_max: float = _f(1.5, "um", 0.2, 20.0, "subdivide edges longer than this", spec="A08")
     L_min: float = _f(0.5, "um", 0.05, 10.0, "merge edges shorter than this (2-valent vertices)", spec="A08")
+    extrude_area: float = _f(0.02, "A0", 0.0, 0.5,
+                             "a cell on the free outer boundary (no wound edge) whose signed area "
+                             "falls below this fraction of A0 leaves the tissue (edge extrusion, "
+                             "logged); 0 = never: the cell inverts and stops the run",
+                             spec="docs/model.md (no T2 in the paper)")
     # --- numerics ---
     dt: float = _f(3.6, "s", 1e-4, 360.0, "time step of kinetics, topology and mechanics")
     integrator: str = _f("rigid_bonds", "-", doc="rigid_bonds (k_f -> inf, A03a) or explicit (sub-stepped)",
@@ -155,6 +160,7 @@ class Params:
             R=self.R, AR=self.AR, gamma_ps=self.gamma_ps, k_p=self.k_p, kappa_star=self.kappa_star,
             dt=self.dt / 3600.0, t_max=self.t_max / 60.0, relax_time=self.relax_time / 60.0,
             L_max=self.L_max, L_min=self.L_min, max_step_displacement=self.max_step_displacement,
+            A_extrude=self.extrude_area * self.A0,
         )
 
     # ------------------------------------------------------------------ I/O

@@ -3,7 +3,7 @@
 
 1. adhesion update (unbinding, binding to the nearest node)
 2. edge refinement (subdivide, merge)
-3. T1 transitions
+3. T1 transitions, then edge extrusion of outer-boundary cells below ``extrude_area`` A0
 4. mode update (crawl -> purse-string at rate k_p, or the curvature rule)
 5. move vertices (Eq. 2, Eq. 3) and substrate nodes
 6. diffuse bulk polarities
@@ -58,7 +58,7 @@ def _loops_signed_area(lv, lid, x, y):
 @njit(cache=True)
 def _first_folded_cell(cells, cell_n, x, y):
     for i in range(cell_n.shape[0]):
-        if not cell_is_simple(cells, cell_n, x, y, i):
+        if cell_n[i] > 0 and not cell_is_simple(cells, cell_n, x, y, i):
             return i
     return -1
 
@@ -67,7 +67,7 @@ def _first_folded_cell(cells, cell_n, x, y):
 def _count_folded(cells, cell_n, x, y):
     c = 0
     for i in range(cell_n.shape[0]):
-        if not cell_is_simple(cells, cell_n, x, y, i):
+        if cell_n[i] > 0 and not cell_is_simple(cells, cell_n, x, y, i):
             c += 1
     return c
 
@@ -133,6 +133,9 @@ class Simulation:
         # wound cell at the first update (A15)
         self.p_switch = min(1.0, p.k_p * ip["dt"])
         self.t1_events: list[tuple] = []
+        # (time min, cell, area um^2, vertices deleted, neighbour cells): see topology.extrude_edge_cells
+        self.extrusion_events: list[tuple] = []
+        self._last_areas = None
         self.bs = topology.boundary(st)
         self.initial_wound_area = self.wound_area(self.bs)
         if require_wound and not self.initial_wound_area > 0:
@@ -213,6 +216,12 @@ class Simulation:
                                            tuple(int(c) for c in ec[q])))
                 st.t1_total += int(eu.size)
                 bs = topology.boundary(st)
+        if ip["A_extrude"] > 0:
+            ext = topology.extrude_edge_cells(st, bs, ip["A_extrude"], self._last_areas)
+            if ext:
+                for (c, a, nv, nb) in ext:
+                    self.extrusion_events.append((st.t * 60.0, c, a, nv, nb))
+                bs = topology.boundary(st)
         self.bs = bs
         edge_flag, v_flag = bs[0], bs[1]
         # 4. modes
@@ -284,11 +293,15 @@ class Simulation:
         fy = np.zeros(cap)
         areas = cell_forces(st.cells, st.cell_n, st.x, st.y, ip["K"], ip["A0"], ip["Gamma"],
                             ip["gamma"], fx, fy)
+        areas = np.where(st.cell_n > 0, areas, np.inf)  # extruded cells have no loop
+        self._last_areas = areas
         if areas.min() <= 0.0:
             i = int(np.argmin(areas))
             raise self._error(f"cell {i} inverted (area {areas[i]:.3g} um^2)",
                               "Cells collapse when forces outrun the time step: reduce dt, or "
-                              "check gamma_ps, f_p and K.")
+                              "check gamma_ps, f_p and K. (Outer-boundary cells are extruded "
+                              "below extrude_area A0; this one is interior, on the wound, or its "
+                              "removal would have pinched the boundary, or extrude_area = 0.)")
         edge_flag, v_flag = bs[0], bs[1]
         pu, pv, nps = purse_string_edges(st.cells, st.cell_n, edge_flag, st.mode)
         if nps:

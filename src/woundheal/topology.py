@@ -18,11 +18,11 @@ import math
 import numpy as np
 from numba import njit
 
-from .geometry import cell_is_simple
+from .geometry import cell_geometry, cell_is_simple
 from .mesh import MAXVC, find_pos
 
 __all__ = ["subdivide_edges", "merge_vertices", "t1_transitions", "T1_INTERNAL", "T1_WOUND_REMOVAL",
-           "T1_WOUND_INSERTION", "T1_OUTER"]
+           "T1_WOUND_INSERTION", "T1_OUTER", "extrude_edge_cells"]
 
 T1_INTERNAL, T1_WOUND_REMOVAL, T1_WOUND_INSERTION, T1_OUTER = 0, 1, 2, 3
 
@@ -466,3 +466,58 @@ def t1_step(st, L_star, mode, K, A0, Gamma, gamma, gamma_ps, bs=None, max_events
                        gamma_ps, ev_u, ev_v, ev_k, ev_c, force_accept, L_new_min,
                        0.1 * L_new_min if L_force is None else L_force)
     return ev_u[:n], ev_v[:n], ev_k[:n], ev_c[:n]
+
+
+def extrude_edge_cells(st, bs, A_min, areas=None):
+    """Edge extrusion: remove every cell that lies on the free outer boundary, has no wound edge
+    and whose signed area is below ``A_min`` (um^2). The paper's model has no T2 rule; without
+    one such a cell, squeezed by self-propulsion (its free edge has n_alpha = 1 and takes the
+    full mu v0 p_i, its junctions half of it), goes through zero area and stops the run.
+
+    The cell's private vertices (in no other cell) die with their bonds; its junctions with
+    the neighbours become outer boundary; neighbours keep their loops unchanged. The row of
+    ``cells`` stays (cells keep their identity) with ``cell_n = 0`` and mode bulk. A removal
+    that would pinch the boundary (a vertex with two outgoing boundary edges) or change the
+    wound loops is not made (the cell then inverts and stops the run as
+    before). ``areas``: the cells' areas from the last force evaluation (a cheap screen: a
+    cell changes area by a small fraction of ``A_min`` per step); the candidates' areas are
+    recomputed. Returns a list of ``(cell, area, n_vertices_deleted, neighbours)``."""
+    if areas is not None and areas.shape[0] == st.cell_n.shape[0]:
+        if not np.any((st.cell_n > 0) & (areas < 2.0 * A_min)):
+            return []
+    A, _, _, _ = cell_geometry(st.cells, st.cell_n, st.x, st.y)
+    cand = np.flatnonzero((st.cell_n > 0) & (A < A_min))
+    if cand.size == 0:
+        return []
+    edge_flag = bs[0]
+    out = []
+    for i in cand:
+        n = int(st.cell_n[i])
+        ef = edge_flag[i, :n]
+        if not np.any(ef == 2) or np.any(ef == 1):
+            continue  # interior or wound-edge cell: not handled
+        before = boundary(st)
+        vs = st.cells[i, :n].copy()
+        saved = (st.cells[i].copy(), int(st.cell_n[i]), int(st.mode[i]), st.vc[vs].copy(),
+                 st.vcn[vs].copy(), st.alive[vs].copy(), st.bound[vs].copy(), st.node[vs].copy())
+        private = vs[st.vcn[vs] == 1]
+        nbrs = sorted({int(c) for v in vs for c in st.vc[v, :st.vcn[v]] if c != i})
+        st.cells[i, :] = -1
+        st.cell_n[i] = 0
+        st.mode[i] = 0
+        for v in vs:
+            _vc_remove(st.vc, st.vcn, v, i)
+        st.alive[private] = False
+        st.bound[private] = 0
+        st.node[private] = -1
+        after = boundary(st)
+        # no pinch, no new hole (the wound loops are unchanged); the tissue may lose a piece
+        # that hung on the cell (a new outer loop: it stays as a free island)
+        ok = (after[6] <= before[6]
+              and np.array_equal(np.sort(after[5][after[4] != 2]), np.sort(before[5][before[4] != 2])))
+        if not ok:
+            st.cells[i], st.cell_n[i], st.mode[i] = saved[0], saved[1], saved[2]
+            st.vc[vs], st.vcn[vs], st.alive[vs], st.bound[vs], st.node[vs] = saved[3:]
+            continue
+        out.append((int(i), float(A[i]), int(private.size), tuple(nbrs)))
+    return out

@@ -118,7 +118,7 @@ class Recorder:
         s["t1_count"].append(st.t1_total)
         s["bound_fraction"].append(float(st.bound[:n][alive].mean()) if alive.any() else 0.0)
         A, P, _, _ = cell_geometry(st.cells, st.cell_n, st.x, st.y)
-        q = P / np.sqrt(np.maximum(A, 1e-12))
+        q = (P / np.sqrt(np.maximum(A, 1e-12)))[st.cell_n > 0]  # without extruded cells
         s["mean_shape_index"].append(float(q.mean()))
         s["sd_shape_index"].append(float(q.std()))
         s["max_step_displacement"].append(float(sim.max_disp))
@@ -253,6 +253,13 @@ class Recorder:
             closure_time_5pct=((), float(sim.closure_time_5pct), {"units": "min", "long_name": "first time A <= 0.05 A(0)"}),
             initial_wound_area=((), float(sim.initial_wound_area), {"units": "um^2", "long_name": "A(0)"}),
         )
+        xe = getattr(sim, "extrusion_events", [])
+        data.update(
+            extrusion_time=("extrusion_event", np.array([e[0] for e in xe], float), {"units": "min", "long_name": "time of the edge extrusion"}),
+            extrusion_cell=("extrusion_event", np.array([e[1] for e in xe], np.int32), {"units": "index", "long_name": "extruded cell (empty loop from then on)"}),
+            extrusion_area=("extrusion_event", np.array([e[2] for e in xe], float), {"units": "um^2", "long_name": "signed area of the cell when extruded"}),
+            extrusion_n_vertices=("extrusion_event", np.array([e[3] for e in xe], np.int32), {"units": "1", "long_name": "vertices deleted with the cell"}),
+        )
         attrs = dict(
             params=p.to_json(), seed=int(sim.seed), woundheal_version=__version__,
             closed=int(sim.closed), censored=int(not sim.closed), stop_reason=sim.stop_reason,
@@ -261,6 +268,7 @@ class Recorder:
             lattice_spacing=float(lat.a), lattice_nx=int(lat.nx), lattice_ny=int(lat.ny),
             lattice_x_min=float(lat.x_min), lattice_y_min=float(lat.y_min),
             n_cells=int(st.n_cells),
+            n_extruded=int(len(getattr(sim, "extrusion_events", []))),
             conventions="see docs/trajectory-format.md; traction and bond forces are cell-on-substrate",
         )
         for k, v in p.to_dict().items():

@@ -3,6 +3,7 @@
 # the DAG is built, plus those of figures named as targets of the same invocation
 # (`snakemake fig1 fig3 report`); the default target (`all`) waits for every figure.
 # `--config report_figures=fig1,fig3` fixes the list. Claims whose figure is absent are NOT RUN.
+# S12 (measured against simulated closure, tracker.smk) is shown when results/s12 exists.
 import os
 
 
@@ -23,7 +24,9 @@ def report_figures():
 
 rule claims_report:
     input:
-        lambda w: [f"results/{f}/summary.nc" for f in report_figures()],
+        # the S12 figure and its table (tracker.smk) when there are tracked datasets and S12 is
+        # built or asked for; without data the report builds without them
+        lambda w: [f"results/{f}/summary.nc" for f in report_figures()] + s12_for_report(),
     output:
         html=report("results/report/index.html", caption="../report/claims.rst", category="Claims"),
         csv=report("results/report/claims.csv", caption="../report/claims.rst", category="Claims"),

@@ -8,6 +8,44 @@ additionalProperties: false
 required: [scale, seeds, figures, grids, modes]
 
 $defs:
+  tracker_options:
+    # woundheal.tracker.track_dataset keywords (docs/tracker.md); lengths in input px, times in min
+    description: track_dataset keywords for every tracked dataset
+    type: object
+    additionalProperties: false
+    properties: &tracker_keywords
+      pixel_size: {description: um per input pixel (areas in um^2; none = px^2), type: number, exclusiveMinimum: 0}
+      interval: {description: minutes between frames (none = frame numbers), type: number, exclusiveMinimum: 0}
+      times: {description: frame times (min), type: array, minItems: 1, items: {type: number}}
+      channel: {type: integer, minimum: 0}
+      bin: {description: process b x b binned frames, type: integer, minimum: 1}
+      overlays: {type: boolean}
+      save_masks: {type: boolean}
+      modality: {type: string, enum: [transmitted, brightfield, phase, dic, fluorescence]}
+      texture_sigma: {type: number, exclusiveMinimum: 0}
+      window: {type: number, exclusiveMinimum: 0}
+      threshold: {type: string, enum: [otsu, li, triangle]}
+      refine: {type: boolean}
+      debris: {type: boolean}
+      debris_contrast: {type: number, exclusiveMinimum: 0}
+      edge_offset: {type: number}
+      seed_point: {description: "[x, y] input px inside the wound", type: array, minItems: 2, maxItems: 2, items: {type: number}}
+      max_hole: {type: number, exclusiveMinimum: 0}
+      dark_fraction: {type: number, minimum: 0, maximum: 1}
+  tracker_dataset:
+    description: one dataset (a sub-folder of tracker/data); track_dataset keywords plus what to read
+    type: object
+    additionalProperties: false
+    properties:
+      <<: *tracker_keywords  # the keywords above (YAML merge key)
+      input: {description: file or sub-folder inside the dataset folder (default the folder), type: string}
+      frames:
+        description: frames picked from several files, "file" or "file[k]" (0-based), in time order
+        type: array
+        minItems: 1
+        items: {type: string}
+      label: {description: legend label in the S12 figure, type: string}
+      skip: {type: boolean}
   params:
     description: Params overrides (key = a woundheal.Params field; see `woundheal params`)
     type: object
@@ -43,6 +81,41 @@ $defs:
       held: {$ref: "#/$defs/params"}
       replicates: {type: integer, minimum: 1, maximum: 1000}
       scene: {$ref: "#/$defs/scene"}
+  video_panel:
+    description: >
+      one panel of a video: replicate 0 of a figure sweep's run (sweep + select) or of an
+      explicit parameter point (params); woundheal.pipeline.video_panels resolves it
+    type: object
+    additionalProperties: false
+    properties:
+      sweep:
+        description: "<figure>/<sweep> whose runs record geometry"
+        type: string
+        pattern: "^[A-Za-z0-9_]+/[A-Za-z0-9_]+$"
+      select:
+        description: one value per swept key of the sweep (matched against its paper-scale grid)
+        type: object
+        additionalProperties: {type: [number, string, boolean, integer]}
+      params: {$ref: "#/$defs/params"}
+      label: {type: string}
+    oneOf:
+      - {required: [sweep], not: {required: [params]}}
+      - {required: [params], not: {anyOf: [{required: [sweep]}, {required: [select]}]}}
+  video:
+    type: object
+    additionalProperties: false
+    required: [panels]
+    properties:
+      title: {type: string}
+      tractions:
+        description: draw traction arrows for panels whose run stored substrate displacements
+        type: boolean
+        default: true
+      columns: {description: panels per row (default all in one row), type: integer, minimum: 1}
+      panels:
+        type: array
+        minItems: 1
+        items: {$ref: "#/$defs/video_panel"}
   scale:
     type: object
     additionalProperties: false
@@ -56,6 +129,19 @@ $defs:
       held: {$ref: "#/$defs/params"}
 
 properties:
+  tracker:
+    description: real time-lapses tracked by `woundheal track` and drawn beside the simulated A(t) (target s12; docs/tracker.md)
+    type: object
+    additionalProperties: false
+    properties:
+      enabled: {type: boolean, default: true}
+      data: {description: folder whose sub-folders are the datasets (relative = from the repository root), type: string, default: ../shared/data/wound_images}
+      options: {$ref: "#/$defs/tracker_options"}
+      datasets:
+        type: object
+        propertyNames: {pattern: "^[A-Za-z0-9][A-Za-z0-9_.-]*$"}
+        additionalProperties: {$ref: "#/$defs/tracker_dataset"}
+      exclude: {type: array, items: {type: string}}
   scale:
     description: paper (the spec's grids), quick (minutes on 2 cores), tiny (smoke test) or ci (the claims' CI grid)
     type: string
@@ -115,6 +201,30 @@ properties:
           type: object
           minProperties: 1
           additionalProperties: {$ref: "#/$defs/sweep"}
+  videos:
+    description: >
+      Videos S1-S6 (docs/pipeline.md, "Videos"): rendering settings, then one entry per video
+      named s<n> (S<n> Video of the paper)
+    type: object
+    additionalProperties: false
+    properties:
+      format:
+        description: auto (mp4 when an ffmpeg binary is found, else gif), mp4 or gif
+        type: string
+        enum: [auto, mp4, gif]
+        default: auto
+      fps: {type: number, exclusiveMinimum: 0, maximum: 60, default: 12}
+      max_frames: {type: integer, minimum: 1, default: 150}
+      dpi: {type: integer, minimum: 20, maximum: 600, default: 100}
+      panel_size: {description: inches per panel, type: number, exclusiveMinimum: 0, default: 4.0}
+      view_radii:
+        description: half-width of the view in initial wound radii (0 = the whole tissue)
+        type: number
+        minimum: 0
+        default: 2.5
+      arrow_spacing: {description: um between traction arrows, type: number, exclusiveMinimum: 0, default: 3.0}
+    patternProperties:
+      "^s[0-9]+$": {$ref: "#/$defs/video"}
   scales:
     type: object
     additionalProperties: false

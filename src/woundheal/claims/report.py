@@ -1,7 +1,8 @@
 """The comparison report: ``claims.csv`` (one row per claim, plus sensitivity-variant rows) and
 ``index.html`` (grouped by figure, thumbnails linking to ``results/<figure>/<figure>.png``, the
-PASS / FAIL / NOT RUN counts per tier at the top). Both written atomically (temporary name, then
-rename)."""
+PASS / FAIL / NOT RUN counts per tier at the top; an S12 section with the measured-against-
+simulated closure figure and the tracked datasets' fits when ``results/s12/s12.csv`` exists).
+Both written atomically (temporary name, then rename)."""
 from __future__ import annotations
 
 import csv
@@ -50,6 +51,69 @@ def _group_key(fig: str) -> tuple:
     return (FIGURE_ORDER.index(fig) if fig in FIGURE_ORDER else len(FIGURE_ORDER), fig)
 
 
+def _num(x, digits: int = 3) -> str:
+    try:
+        v = float(x)
+    except (TypeError, ValueError):
+        return ""
+    return "" if not math.isfinite(v) else f"{v:.{digits}g}"
+
+
+def read_s12(figures_dir: str | Path | None) -> list[dict] | None:
+    """Rows of ``results/s12/s12.csv`` (the S12 figure's table: tracked datasets and simulated
+    k_p values with tau, A0, frames, R^2), or None when S12 was not built."""
+    if figures_dir is None:
+        return None
+    path = Path(figures_dir) / "s12" / "s12.csv"
+    if not path.exists():
+        return None
+    with open(path, newline="", encoding="utf-8") as fh:
+        return list(csv.DictReader(fh))
+
+
+def s12_html(rows: Sequence[dict], figures_dir: str | Path | None, link_prefix: str = "..") -> list[str]:
+    """The S12 section: the figure, a table of the tracked datasets and of the simulated k_p
+    values (tau +- se, A0, frames, R^2 of ln A, reach in units of tau) and links to each
+    dataset's tracker output (area plot, overlay montage, fit.json)."""
+    e = html.escape
+    out = []
+    png = f"{link_prefix}/s12/s12.png"
+    if figures_dir is None or (Path(figures_dir) / "s12" / "s12.png").exists():
+        out.append(f"<p><a href='{e(png)}'><img class='thumb' src='{e(png)}' alt='s12'></a></p>")
+    out.append("<p>Measured wound closure of the real time-lapses under <code>tracker/data</code> "
+               "(<code>woundheal track</code>, docs/tracker.md) beside the default simulated wound of "
+               "Fig 1G, both as A(t)/A(0) against t/&tau;, &tau; fitted the same way (log-linear least "
+               "squares of ln A over the frames with A in [0.05, 1] A(0)). The shared datasets are scratch "
+               "assays of other cell lines, not the paper's MDCK wounds, so no claim is scored on them; "
+               "C86 (fig1 section) checks the simulated leading-edge cells and reports the simulated &tau;.</p>")
+    out.append("<table><tr><th>series</th><th>&tau;</th><th>&plusmn; se</th><th>unit</th><th>&tau; (h)</th>"
+               "<th>A(0) fitted</th><th>frames</th><th>in fit</th><th>R&sup2; (ln A)</th>"
+               "<th>t<sub>end</sub>/&tau;</th><th>A<sub>end</sub>/A(0)</th><th>tracker output</th></tr>")
+    for r in rows:
+        kind = r.get("kind", "")
+        name = r.get("name", "")
+        links = ""
+        if kind == "measured":
+            base = f"{link_prefix}/tracker/{name}"
+            have = (lambda f: figures_dir is None or (Path(figures_dir) / "tracker" / name / f).exists())
+            links = " ".join(f"<a href='{e(base)}/{f}'>{lab}</a>" for f, lab in
+                             (("area_vs_time.png", "area plot"), ("overlay_montage.png", "overlays"),
+                              ("fit.json", "fit.json"), ("area.csv", "area.csv")) if have(f))
+        a0 = _num(r.get("A0"), 4)
+        if a0 and r.get("A0_se") and _num(r.get("A0_se")):
+            a0 += f" &plusmn; {_num(r.get('A0_se'), 2)}"
+        unit_a0 = e(r.get("A0_units", ""))
+        n_fit = r.get("n_fit", "")
+        fit_lab = f"replicates: {n_fit}" if kind == "simulated" else str(n_fit)
+        out.append(f"<tr><td>{e(r.get('label') or name)} <small>({e(kind)})</small></td>"
+                   f"<td>{_num(r.get('tau'), 4)}</td><td>{_num(r.get('tau_se'), 2)}</td><td>{e(r.get('tau_units', ''))}</td>"
+                   f"<td>{_num(r.get('tau_h'), 3)}</td><td>{a0} {unit_a0}</td><td>{e(str(r.get('n_frames', '')))}</td>"
+                   f"<td>{e(fit_lab)}</td><td>{_num(r.get('r2'), 3)}</td><td>{_num(r.get('t_end_over_tau'), 3)}</td>"
+                   f"<td>{_num(r.get('rel_end'), 3)}</td><td>{links}</td></tr>")
+    out.append("</table>")
+    return out
+
+
 def to_html(results: Sequence[ClaimResult], figures_dir: str | Path | None = None, link_prefix: str = "..",
             title: str = "woundheal: the paper's claims against the model", context: str = "") -> str:
     """The report page. ``link_prefix``: path from the page to ``results/`` (thumbnails link to
@@ -82,11 +146,18 @@ def to_html(results: Sequence[ClaimResult], figures_dir: str | Path | None = Non
     groups: dict[str, list[ClaimResult]] = {}
     for r in results:
         groups.setdefault(r.figure or "methods", []).append(r)
+    s12_rows = read_s12(figures_dir)
+    if s12_rows is not None:
+        groups.setdefault("s12", [])
     out.append("<p>Figures: " + " ".join(f"<a href='#{e(g)}'>{e(g)}</a>" for g in sorted(groups, key=_group_key)) + "</p>")
     for g in sorted(groups, key=_group_key):
         rows = groups[g]
         out.append(f"<h2 id='{e(g)}'>{e(g)}</h2>")
-        if g != "methods":
+        if g == "s12" and s12_rows is not None:
+            out.extend(s12_html(s12_rows, figures_dir, link_prefix))
+            if not rows:
+                continue
+        elif g != "methods":
             png = f"{link_prefix}/{g}/{g}.png"
             exists = figures_dir is None or (Path(figures_dir) / g / f"{g}.png").exists()
             if exists:

@@ -19,30 +19,31 @@ __all__ = ["plot", "IMPLEMENTED", "PANELS", "MISSING"]
 PANELS = {
     "fig1": "C (snapshots with tractions), D-F (v_r, |v_theta|, T_r kymographs), G (log A(t) for "
             "k_p = 0, 4, 1000) and the G inset (PS coverage over k_p)",
-    "fig2": "A, B, C, D (closure time and <SE> over R and AR), E (concave shapes x mode)",
+    "fig2": "A, B, C, D (closure time and <SE> over R and AR), E (concave shapes x mode), F (edge "
+            "speed against curvature per mode), F inset (PS velocity field), G (wound outlines)",
     "fig3": "A, B (heat maps of t_c and <SE> over E_s x k_p), C (Pearson r per mode), F (mu_eff)",
     "fig4": "A (velocity fields, C and PS), B (P(theta)), C, D, E (guidance, T1 rate, t_c over "
             "p0 x k_p)",
-    "s2": "E (SE(t) per mode), F (t_c against gamma_ps and f_p)",
+    "s2": "A (traction maps at 5, 30, 60 min), B-D (T_r, T_theta kymographs for M, C, PS), E (SE(t) "
+          "per mode), F (t_c against gamma_ps and f_p)",
+    "s3": "A, B (bond-angle histograms, crawling and PS leading-edge cells), C-E (adhesion "
+          "snapshots, C, M, PS)",
     "s4": "A (analytic adhesion lifetime), B, C (t_c over E_s, catch / constant), D (duty ratio)",
+    "s5": "A-C (AR = 4 wound morphology at 6, 18, 30 min, C, M, PS)",
     "s6": "A-D (mean traction magnitude over the Fig 3A, 2A, 2C, 4C grids)",
     "s7": "B (t_c against kappa*, dashed C, PS, M)",
     "s8": "A-D (t_c and <SE> over v0 x k_p and p0 x v0)",
-    "s10": "A, B, E, F (tissue energy, shape index, SE, adhesion energy over time, T1 on/off)",
+    "s9": "the tissue snapshots over p0, coloured by shape index",
+    "s10": "A, B, E, F (tissue energy, shape index, SE, adhesion energy over time, T1 on/off), "
+           "C, D (snapshots before closure, T1 on / off)",
     "s11": "the pooled scatter of <SE> against t_c",
     "s14": "A, B (t_c against cell count and substrate node density)",
     "s13": "A-C (C_vv(r) at five times, per mode)",
+    "s15": "A-D (grid, grid-at-nodes, direct spring-mesh tractions and their difference at 30, 36, "
+           "42 min)",
 }
 #: panels not drawn yet (they need whole trajectories: kymographs, snapshots, distributions)
-MISSING = {
-    "fig2": "F (curvature against edge speed), F inset, G (wound outlines)",
-    "s2": "A-D (traction maps and kymographs)",
-    "s3": "all (bond-angle histograms, snapshots)",
-    "s5": "all (wound morphology snapshots)",
-    "s9": "all (tissue snapshots over p0)",
-    "s10": "C, D (snapshots, T1 on/off)",
-    "s15": "all (traction-method maps)",
-}
+MISSING: dict[str, str] = {}
 IMPLEMENTED = tuple(PANELS)
 
 

@@ -265,3 +265,135 @@ def kymograph(ax, da, time="time", cmap="RdBu_r", symmetric=True, label=""):
     ax.set_ylabel(r"distance from wound centre $r$ ($\mu$m)")
     plt.colorbar(m, ax=ax, label=label)
     return m
+
+
+# ------------------------------------------------------------------ trajectory-field helpers
+def _same_value(a, b) -> bool:
+    if isinstance(b, (bool, np.bool_)):
+        try:
+            return bool(int(a)) == bool(b)
+        except (TypeError, ValueError):
+            return str(a) == str(b)
+    if isinstance(b, (int, float, np.integer, np.floating)):
+        try:
+            return bool(np.isclose(float(a), float(b)))
+        except (TypeError, ValueError):
+            return False
+    return str(a) == str(b)
+
+
+def select_point(ds, **coords):
+    """The point of a fields dataset (:func:`woundheal.figures.fields.figure_fields`) whose
+    swept coordinates equal ``coords`` (strings, booleans and floats compared as such); a sweep
+    of one point has no ``point`` dimension and is returned as is. None if absent."""
+    if ds is None:
+        return None
+    if "point" not in ds.dims:
+        return ds
+    hit = np.ones(ds.sizes["point"], bool)
+    for k, v in coords.items():
+        if k not in ds.coords:
+            return None
+        hit &= np.array([_same_value(a, v) for a in np.asarray(ds[k].values)])
+    idx = np.flatnonzero(hit)
+    return ds.isel(point=int(idx[0])) if idx.size else None
+
+
+def point_has(d, var) -> bool:
+    """True if the (point of a) fields dataset ``d`` has finite values of ``var``."""
+    return d is not None and var in d and bool(np.isfinite(np.asarray(d[var].values, float)).any())
+
+
+def field_reason(ds, name) -> str:
+    """Why a trajectory panel cannot be drawn (for :func:`unavailable`)."""
+    if ds is None:
+        return f"fields {name} not built"
+    return str(ds.attrs.get("missing", "")) or f"no data in fields {name}"
+
+
+def zoom_to_wound(ax, snap, s: int = 0, margin: float = 12.0, min_half: float = 20.0):
+    """Limit ``ax`` (um, equal aspect) to the leading-edge cells of snapshot ``s`` plus
+    ``margin`` um (at least +-``min_half`` um about the wound centre); the wound is otherwise
+    lost in the whole-tissue view."""
+    mode = np.asarray(snap["cell_mode"].values[s], float)
+    px = np.asarray(snap["poly_x"].values[s])
+    py = np.asarray(snap["poly_y"].values[s])
+    wc = np.isfinite(mode) & (mode > 0)
+    cx, cy = float(snap["wound_cx"].values[s]), float(snap["wound_cy"].values[s])
+    if wc.any() and np.isfinite(px[wc]).any():
+        x0, x1 = np.nanmin(px[wc]) - margin, np.nanmax(px[wc]) + margin
+        y0, y1 = np.nanmin(py[wc]) - margin, np.nanmax(py[wc]) + margin
+    else:
+        x0, x1, y0, y1 = cx - min_half, cx + min_half, cy - min_half, cy + min_half
+    x0, x1 = min(x0, cx - min_half), max(x1, cx + min_half)
+    y0, y1 = min(y0, cy - min_half), max(y1, cy + min_half)
+    ax.set_xlim(x0, x1)
+    ax.set_ylim(y0, y1)
+    ax.set_aspect("equal")
+
+
+def cell_polygons(snap, s: int):
+    """(polygons, cell indices) of snapshot ``s``: the cells with at least three corners."""
+    px = np.asarray(snap["poly_x"].values[s])
+    py = np.asarray(snap["poly_y"].values[s])
+    polys, cells = [], []
+    for c in range(px.shape[0]):
+        ok = np.isfinite(px[c])
+        if ok.sum() >= 3:
+            polys.append(np.column_stack([px[c][ok], py[c][ok]]))
+            cells.append(c)
+    return polys, np.array(cells, int)
+
+
+def draw_cells_by(ax, snap, s: int, var: str, cmap="viridis", vmin=None, vmax=None):
+    """Cells of snapshot ``s`` filled by the per-cell value ``var`` (e.g. the shape index q);
+    returns the PolyCollection (for a colour bar). Axes in um, equal aspect, limits = tissue."""
+    from matplotlib.collections import PolyCollection
+
+    polys, cells = cell_polygons(snap, s)
+    vals = np.asarray(snap[var].values[s], float)[cells] if cells.size else np.zeros(0)
+    pc = PolyCollection(polys, array=vals, cmap=cmap, edgecolors="0.25", linewidths=0.3)
+    pc.set_clim(vmin, vmax)
+    ax.add_collection(pc)
+    allx = np.asarray(snap["poly_x"].values[s])
+    ally = np.asarray(snap["poly_y"].values[s])
+    if np.isfinite(allx).any():
+        ax.set_xlim(np.nanmin(allx) - 2, np.nanmax(allx) + 2)
+        ax.set_ylim(np.nanmin(ally) - 2, np.nanmax(ally) + 2)
+    ax.set_aspect("equal")
+    return pc
+
+
+def cell_outlines(ax, snap, s: int, color="0.3", lw=0.4, alpha=1.0):
+    """Unfilled cell outlines of snapshot ``s`` (context for arrow and colour maps)."""
+    from matplotlib.collections import PolyCollection
+
+    polys, _ = cell_polygons(snap, s)
+    ax.add_collection(PolyCollection(polys, facecolors="none", edgecolors=color, linewidths=lw,
+                                     alpha=alpha))
+
+
+def um_axes(ax):
+    ax.set_xlabel(r"x ($\mu$m)")
+    ax.set_ylabel(r"y ($\mu$m)")
+    ax.set_aspect("equal")
+
+
+def time_colors(n: int):
+    """Colours from black to red for ``n`` successive times (Fig 2G)."""
+    from matplotlib.colors import LinearSegmentedColormap
+
+    cm = LinearSegmentedColormap.from_list("black_red", ["black", "red"])
+    return [cm(i / max(1, n - 1)) for i in range(n)], cm
+
+
+def point_reason(ds, name, d=None, **coords) -> str:
+    """Why the point ``coords`` of fields ``name`` cannot be drawn: the fields are missing, the
+    sweep has no such point (reduced-scale grids drop some), or the point has no data (``d``:
+    the selected point, if any)."""
+    if ds is None:
+        return f"fields {name} not built"
+    if d is None:
+        what = ", ".join(f"{k} = {v}" for k, v in coords.items())
+        return f"no point with {what} in the sweep"
+    return field_reason(d, name)

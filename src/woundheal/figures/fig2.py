@@ -1,13 +1,21 @@
-"""Fig 2 A-E: closure time (A, C: heat maps, starred optimum k_p per row) and time-averaged
+"""Fig 2 A-G: closure time (A, C: heat maps, starred optimum k_p per row) and time-averaged
 strain energy (B, D: lines, hue k_p) over wound radius and aspect ratio; E: closure time of the
-three concave shapes for each mode (mean +- SEM, n = 5). F and G (curvature-speed samples,
-outlines) need trajectories and are not drawn yet."""
+three concave shapes for each mode (mean +- SEM, n = 5); F: local normal edge velocity v_n
+(um/hr) against local wound curvature kappa (1/um) on the flower eps = 0.2 wound, samples
+pooled over replicates and t <= 0.7 t_c, bin means +- SEM per mode (C, PS, M, CS); F inset:
+cell-velocity field of the purse-string wound at t_c / 2; G: wound outlines of one replicate
+per mode, black to red with time ((i) C, (ii) PS, (iii) M, (iv) CS)."""
 from __future__ import annotations
 
+import matplotlib.pyplot as plt
 import numpy as np
 
-from ._common import LABELS, MODE_COLORS, MODE_NAMES, TC, has, heatmap, kp_label, lines, \
-    missing_reason, new_figure, panel_label, rep_err, rep_mean, unavailable
+from ._common import LABELS, MODE_COLORS, MODE_NAMES, TC, draw_tissue, field_reason, has, \
+    heatmap, kp_label, lines, missing_reason, panel_label, point_has, point_reason, rep_err, \
+    rep_mean, select_point, time_colors, um_axes, unavailable, zoom_to_wound
+
+#: the modes of panels F and G, in the paper's order ((i) ... (iv))
+FG_MODES = ("C", "PS", "M", "CS")
 
 
 def _kp_colors(ds):
@@ -38,8 +46,60 @@ def bars(ax, ds, var, x, hue, order=None, err="sem"):
     ax.legend(fontsize=7)
 
 
+def edge_speed_curvature(ax, ec):
+    """Fig 2F: v_n against kappa, faint samples and bin means +- SEM (bins with >= 5 samples)."""
+    drew = False
+    for mode in FG_MODES:
+        d = select_point(ec, mode=mode)
+        if not point_has(d, "v_n_mean"):
+            continue
+        c = MODE_COLORS[mode]
+        if point_has(d, "kappa"):
+            ax.scatter(d["kappa"].values, d["v_n"].values, s=2, color=c, alpha=0.12, lw=0,
+                       rasterized=True)
+        n = np.asarray(d["n"].values)
+        ok = (n >= 5) & np.isfinite(d["v_n_mean"].values)
+        slope = float(d["slope"]) if "slope" in d else np.nan
+        ax.errorbar(d["kappa_bin"].values[ok], d["v_n_mean"].values[ok], d["v_n_sem"].values[ok],
+                    color=c, marker="o", ms=3, capsize=2, lw=1.2,
+                    label=f"{MODE_NAMES[mode]}, slope {slope:.0f}" + r" $\mu$m$^2$/hr")
+        drew = True
+    if not drew:
+        unavailable(ax, "v_n against curvature", field_reason(ec, "FG/edge_curvature"))
+        return
+    ax.axhline(0, color="0.6", lw=0.6)
+    ax.axvline(0, color="0.6", lw=0.6)
+    ax.set_xlabel(r"local wound curvature $\kappa$ ($\mu$m$^{-1}$)")
+    ax.set_ylabel(r"local edge velocity $v_n$ ($\mu$m hr$^{-1}$)")
+    ax.legend(fontsize=6, loc="best")
+    lo, hi = np.nanpercentile(ec["v_n"].values, [1, 99]) if point_has(ec, "v_n") else (None, None)
+    if lo is not None and hi > lo:
+        pad = 0.15 * (hi - lo)
+        ax.set_ylim(lo - pad, hi + pad)
+
+
+def outlines(ax, wo, mode, label):
+    """Fig 2G: the wound outlines of one replicate, black (t = 0) to red (t_c)."""
+    d = select_point(wo, mode=mode)
+    if not point_has(d, "outline_x"):
+        unavailable(ax, f"outlines ({mode})", point_reason(wo, "FG/wound_outlines", d, mode=mode))
+        return None
+    ax.text(0.02, 0.98, label, transform=ax.transAxes, va="top", fontsize=9)
+    t = np.asarray(d["time"].values, float)
+    keep = np.isfinite(t)
+    cols, cm = time_colors(int(keep.sum()))
+    for j, i in enumerate(np.flatnonzero(keep)):
+        ax.plot(d["outline_x"].values[i], d["outline_y"].values[i], color=cols[j], lw=1.0)
+    um_axes(ax)
+    ax.set_title(f"{MODE_NAMES[mode]}, t = 0-{np.nanmax(t):.0f} min", fontsize=9)
+    return cm
+
+
 def plot(summary, fields=None):
-    fig, axes = new_figure(2, 3)
+    fields = fields or {}
+    fig = plt.figure(figsize=(15.5, 11.5), layout="constrained")
+    top, bottom = fig.subfigures(2, 1, height_ratios=[2.0, 1.0])
+    axes = top.subplots(2, 3, squeeze=False)
     ab, cd, e = summary.get("AB"), summary.get("CD"), summary.get("E")
     panel_label(axes[0, 0], "A")
     heatmap(axes[0, 0], ab, TC, "R", "k_p", star="min")
@@ -59,5 +119,28 @@ def plot(summary, fields=None):
         unavailable(axes[1, 1], "<SE>", "sweep CD missing")
     panel_label(axes[0, 2], "E")
     bars(axes[0, 2], e, TC, "flower_eps", "mode", order=["C", "PS", "M", "CS"])
-    unavailable(axes[1, 2], "F, G (curvature-speed, outlines)", "need trajectories: not drawn yet")
+    panel_label(axes[1, 2], "F")
+    edge_speed_curvature(axes[1, 2], fields.get("FG/edge_curvature"))
+
+    low = bottom.subplots(1, 5, squeeze=False)[0]
+    ax = low[0]
+    panel_label(ax, "F inset")
+    vfs = fields.get("FG/velocity_field_half")
+    vf = select_point(vfs, mode="PS")
+    if point_has(vf, "poly_x"):
+        draw_tissue(ax, vf, 0, traction=False, velocity=True, legend=False)
+        zoom_to_wound(ax, vf, 0, margin=20.0)
+        ax.set_title(f"{MODE_NAMES['PS']}, t = {float(vf['time'].values[0]):.0f} min", fontsize=9)
+    else:
+        unavailable(ax, "PS velocity field", point_reason(vfs, "FG/velocity_field_half", vf, mode="PS"))
+    wo = fields.get("FG/wound_outlines")
+    cm = None
+    for k, mode in enumerate(FG_MODES):
+        ax = low[k + 1]
+        if k == 0:
+            panel_label(ax, "G")
+        cm = outlines(ax, wo, mode, f"({('i', 'ii', 'iii', 'iv')[k]})") or cm
+    if cm is not None:
+        sm = plt.cm.ScalarMappable(cmap=cm, norm=plt.Normalize(0, 1))
+        bottom.colorbar(sm, ax=low[1:], shrink=0.8, label=r"time / $t_{end}$ of the panel")
     return fig

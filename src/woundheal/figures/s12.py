@@ -46,14 +46,15 @@ def measured_fits(measured: Mapping) -> list[dict]:
     for name, ds in measured.items():
         t = np.asarray(ds["time"].values, float)
         rel = np.asarray(ds["relative_area"].values, float)
-        get = (lambda k: float(ds[k]) if k in ds else float("nan"))
-        tunit = ds.attrs.get("time_units", "min")
+        def get(k):
+            return float(ds[k]) if k in ds else float("nan")
+
+        n_fit = get("fit_n_frames")
         out.append(dict(kind="measured", name=str(name), label=str(ds.attrs.get("label", name)),
-                        t=t, rel=rel, tau=get("tau"), tau_se=get("tau_se"), tau_units=tunit,
-                        A0=get("A0"), A0_se=get("A0_se"), A0_units=ds.attrs.get("area_units", ""),
-                        r2=get("tau_r2"), n_frames=int(len(t)), n_fit=int(get("fit_n_frames"))
-                        if math.isfinite(get("fit_n_frames")) else 0,
-                        fitted=np.asarray(ds["fitted"].values, bool) if "fitted" in ds else None))
+                        t=t, rel=rel, tau=get("tau"), tau_se=get("tau_se"),
+                        tau_units=ds.attrs.get("time_units", "min"), A0=get("A0"), A0_se=get("A0_se"),
+                        A0_units=ds.attrs.get("area_units", ""), r2=get("tau_r2"),
+                        n_frames=int(len(t)), n_fit=int(n_fit) if math.isfinite(n_fit) else 0))
     return out
 
 
@@ -84,7 +85,7 @@ def simulated_fits(sweep) -> list[dict]:
         n = len(taus)
         out.append(dict(
             kind="simulated", name=f"k_p={float(kp):g}", mode=mode, k_p=float(kp),
-            label=f"model, $k_p$ = {float(kp):g} hr$^{{-1}}$ ({kp_label(kp)})",
+            label=f"model, $k_p$ = {float(kp):g} hr$^{{-1}}$ ({mode or kp_label(kp)})",
             replicates=fits, tau=float(taus.mean()) if n else float("nan"),
             tau_se=float(taus.std(ddof=1) / math.sqrt(n)) if n > 1 else float("nan"),
             tau_units="min", A0=1.0, A0_se=float("nan"), A0_units="A/A0",
@@ -117,9 +118,9 @@ def table(measured: Mapping, simulated=None):
                          t_end_over_tau=(r["t"][-1] - r["t"][0]) / r["tau"] if _finite(r["tau"]) and r["tau"] > 0 else None,
                          rel_end=float(r["rel"][-1])))
     for r in simulated_fits(simulated):
-        rows.append(dict(kind="simulated", name=r["name"], label=f"model k_p = {r['k_p']:g} ({kp_label(r['k_p'])})",
+        rows.append(dict(kind="simulated", name=r["name"], label=f"model k_p = {r['k_p']:g} ({r['mode'] or kp_label(r['k_p'])})",
                          tau=r["tau"], tau_se=r["tau_se"], tau_units="min", tau_h=_tau_hours(r),
-                         A0=1.0, A0_se=None, A0_units="A/A0 (normalised)", n_frames=r["n_frames"],
+                         A0=1.0, A0_se=None, A0_units="(A/A0)", n_frames=r["n_frames"],
                          n_fit=r["n_fit"], r2=r["r2"],
                          t_end_over_tau=r["t_end"] / r["tau"] if _finite(r["tau"]) and r["tau"] > 0 else None,
                          rel_end=r["rel_end"]))
@@ -139,11 +140,13 @@ def _mean_curve(fits, xmax: float, n: int = 200):
     for i, (xx, a) in enumerate(usable):
         inside = x <= xx[-1]
         ys[i, inside] = np.interp(x[inside], xx, a)
-    cnt = np.isfinite(ys).sum(axis=0)
+    fin = np.isfinite(ys)
+    cnt = fin.sum(axis=0)
     keep = cnt >= max(1, math.ceil(MIN_REPLICATE_FRACTION * len(usable)))
-    with np.errstate(invalid="ignore"):
-        m = np.nanmean(np.where(np.isfinite(ys), ys, np.nan), axis=0) if keep.any() else None
-    return x[keep], (m[keep] if m is not None else None)
+    if not keep.any():
+        return None, None
+    m = np.where(fin, ys, 0.0).sum(axis=0) / np.maximum(cnt, 1)
+    return x[keep], m[keep]
 
 
 def plot(measured: Mapping, simulated=None, title: str | None = None):
@@ -179,9 +182,11 @@ def plot(measured: Mapping, simulated=None, title: str | None = None):
         unit = "min" if r["tau_units"] == "min" else "frames"
         if _finite(r["tau"]) and r["tau"] > 0:
             x = (r["t"] - r["t"][0]) / r["tau"]
-            tau_txt = (f"{r['tau'] / 60:.3g} h" if unit == "min" else f"{r['tau']:.3g} frames")
+            scale, u = (60.0, "h") if unit == "min" else (1.0, "frames")
+            tau_txt = f"{r['tau'] / scale:.3g}"
             if _finite(r["tau_se"]):
-                tau_txt += f" $\\pm$ {r['tau_se'] / 60:.2g}" if unit == "min" else f" $\\pm$ {r['tau_se']:.2g}"
+                tau_txt += f" $\\pm$ {r['tau_se'] / scale:.2g}"
+            tau_txt += f" {u}"
             pos = r["rel"] > 0
             ax.plot(x[pos], r["rel"][pos], color=c, marker=mk, ms=5, lw=1.0, mec="k", mew=0.4,
                     label=f"{r['label']} ({r['n_frames']} frames), $\\tau$ = {tau_txt}")
@@ -228,7 +233,7 @@ def plot(measured: Mapping, simulated=None, title: str | None = None):
     for r in sims:
         h = _tau_hours(r)
         if h is not None:
-            rows.append((f"model $k_p$ = {r['k_p']:g} ({kp_label(r['k_p'])}), n = {r['n_fit']}", h,
+            rows.append((f"model $k_p$ = {r['k_p']:g} ({r['mode'] or kp_label(r['k_p'])}), n = {r['n_fit']}", h,
                          r["tau_se"] / 60 if _finite(r["tau_se"]) else 0.0,
                          MODE_COLORS.get(r["mode"], "0.4"), "o"))
     if rows:

@@ -5,20 +5,22 @@ pipeline entry point (one call per dataset folder); ``woundheal track`` is its c
 Modules: ``io`` (frames in, files out), ``segment`` (per-frame texture segmentation),
 ``track`` (following the wound), ``fit`` (exponential closure fit), ``overlay`` (pictures),
 ``synthetic`` (rendering frames with a known wound area, incl. simulator trajectories),
-``pipeline`` (the above wired together). Method and parameter choices: docs/tracker.md.
+``pipeline`` (the above wired together), ``datasets`` (the Snakemake side: datasets of a
+configured folder, the rule's call). Method and parameter choices: docs/tracker.md.
 """
-from .io import TrackerInputError, open_frames
-from .pipeline import track_dataset, track_frames
-from .track import TrackOptions, WoundTracker
-
 __all__ = ["track_dataset", "track_frames", "TrackOptions", "WoundTracker", "TrackerInputError",
            "open_frames", "render_trajectory_frames"]
 
+# Lazy: `import woundheal.tracker.datasets` (the workflow, at parse time) and
+# `woundheal.tracker.fit` (the S12 figure) must not pay for scipy.ndimage / scikit-image.
+_WHERE = {"track_dataset": "pipeline", "track_frames": "pipeline", "TrackOptions": "track",
+          "WoundTracker": "track", "TrackerInputError": "io", "open_frames": "io",
+          "render_trajectory_frames": "synthetic"}
+
 
 def __getattr__(name):
-    # the renderer is only needed for validation; keep `import woundheal.tracker` light
-    if name == "render_trajectory_frames":
-        from .synthetic import render_trajectory_frames
+    if name in _WHERE:
+        import importlib
 
-        return render_trajectory_frames
-    raise AttributeError(name)
+        return getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -6,7 +6,9 @@ Input forms (see :func:`open_frames`):
   (``frame_2`` before ``frame_10``); a ``times.csv`` in the folder gives the frame times;
 * a multi-page TIFF, OME-TIFF or ImageJ hyperstack (the time axis is T, or Z when T is absent -
   the EMBL screen stores its time points as slices); one channel is used (``channel``);
-* a single image (one frame).
+* a single image (one frame);
+* a list of ``"file"`` / ``"file[k]"`` entries: frames picked from several files (a series split
+  over stacks, like the EMBL screen's two 2-frame TIFFs that share their first frame).
 
 Frames may be 8/16-bit or float, grey or RGB(A); they are converted to float32 grey. Every
 problem is reported as :class:`TrackerInputError` naming the offending file (and frame).
@@ -27,7 +29,6 @@ from typing import Callable, Sequence
 import numpy as np
 
 from ..atomic import atomic_write  # noqa: F401 - part of this module's API
-from .segment import as_grey
 
 __all__ = ["TrackerInputError", "FrameSource", "open_frames", "read_times", "natural_key",
            "read_imagej_rois", "staging_dir", "atomic_write", "write_frame_folder",
@@ -71,6 +72,8 @@ class FrameSource:
             raise
         except Exception as e:  # decoder errors come in every flavour
             raise TrackerInputError(f"{self.names[i]}: cannot read image ({type(e).__name__}: {e})") from e
+        from .segment import as_grey  # here: keeps `import woundheal.tracker.io` light
+
         try:
             g = as_grey(raw)
         except ValueError as e:
@@ -206,9 +209,46 @@ def _stack_source(path: Path, channel: int | None) -> FrameSource:
     return src
 
 
-def open_frames(input, channel: int | None = None) -> FrameSource:
-    """Open a folder, a (multi-page) TIFF or a single image as a :class:`FrameSource`."""
+FRAME_PICK = re.compile(r"^(?P<file>.+?)\[(?P<k>\d+)\]$")
+
+
+def _list_source(items: Sequence, base: Path | None, channel: int | None) -> FrameSource:
+    """Frames picked from several files, in the order given: ``"file"`` (every frame of it) or
+    ``"file[k]"`` (its frame k, 0-based). Relative names are taken inside ``base``. For series
+    split over files, e.g. the EMBL stacks that share their first frame."""
+    if not items:
+        raise TrackerInputError(f"{base or '.'}: empty list of frames")
+    picks = []  # (source, frame index)
+    for item in items:
+        s = str(item)
+        m = FRAME_PICK.match(s)
+        name, k = (m["file"], int(m["k"])) if m else (s, None)
+        path = Path(name)
+        if base is not None and not path.is_absolute():
+            path = Path(base) / path
+        src = open_frames(path, channel=channel)
+        if k is None:
+            picks.extend((src, i) for i in range(len(src)))
+        elif k >= len(src):
+            raise TrackerInputError(f"{path}: frame {k} requested, the file holds {len(src)}")
+        else:
+            picks.append((src, k))
+    names = [src.names[i] for src, i in picks]
+    parent = Path(base) if base is not None else Path(str(items[0])).parent
+    out = FrameSource(parent, "list", names, lambda j: picks[j][0]._read(picks[j][1]))
+    out.meta = {"frames": [str(x) for x in items]}
+    return out
+
+
+def open_frames(input, channel: int | None = None, base=None) -> FrameSource:
+    """Open a folder, a (multi-page) TIFF or a single image as a :class:`FrameSource`; a list
+    or tuple picks frames from several files (``"file"`` or ``"file[k]"``, relative to
+    ``base``; see :func:`_list_source`)."""
+    if isinstance(input, (list, tuple)):
+        return _list_source(input, Path(base) if base is not None else None, channel)
     path = Path(input)
+    if base is not None and not path.is_absolute():
+        path = Path(base) / path
     if not path.exists():
         raise TrackerInputError(f"{path}: no such file or folder")
     if path.is_dir():

@@ -128,6 +128,7 @@ def build_dataset(results: Sequence[FrameResult], times, *, time_unit: str,
         "A0": ((), ll.A0, {"units": aunit, "long_name": "fitted A(0), log-linear fit"}),
         "A0_se": ((), ll.A0_se, {"units": aunit, "long_name": "standard error of A0"}),
         "fit_n_frames": ((), ll.n_points, {"units": "1", "long_name": "frames in the fit window"}),
+        "tau_r2": ((), ll.r2, {"units": "1", "long_name": "R^2 of the log-linear fit (ln A on t)"}),
         "tau_nls": ((), nl.tau, {"units": tunit, "long_name": "closure time, nonlinear LSQ on A"}),
         "tau_nls_se": ((), nl.tau_se, {"units": tunit, "long_name": "standard error of tau_nls"}),
         "A0_nls": ((), nl.A0, {"units": aunit, "long_name": "fitted A(0), nonlinear LSQ"}),
@@ -187,7 +188,9 @@ def track_dataset(input, out_dir, pixel_size: float | None = None, interval: flo
                   progress: bool | None = None, **options):
     """Track the wound in one dataset and write the output folder; returns the Dataset.
 
-    input: folder of frames, multi-page TIFF / ImageJ hyperstack, or one image.
+    input: folder of frames, multi-page TIFF / ImageJ hyperstack, one image, or a list of
+        ``"file"`` / ``"file[k]"`` entries picking frames from several files (see
+        :func:`woundheal.tracker.io.open_frames`).
     out_dir: output folder (created; must not exist or be empty unless ``overwrite``).
     pixel_size: um per pixel of the input (None: areas in px^2).
     interval: minutes between frames (None: frame numbers, unless ``times``/times.csv).
@@ -217,6 +220,9 @@ def track_dataset(input, out_dir, pixel_size: float | None = None, interval: flo
                 options[k] = options[k] / b
     opt = _split_options(options)
     src = tio.open_frames(input, channel=channel)
+    label = src.path.name if isinstance(input, (list, tuple)) else Path(input).name
+    where = (f"{src.path.absolute()}: {', '.join(str(x) for x in input)}"
+             if isinstance(input, (list, tuple)) else str(Path(input).absolute()))
     n = len(src)
     t, tunit, origin = resolve_times(n, interval, times, src.times, src.names,
                                      what=str(times) if times is not None else str(src.path))
@@ -227,7 +233,7 @@ def track_dataset(input, out_dir, pixel_size: float | None = None, interval: flo
         if overlays:
             ov_dir.mkdir()
         tr = WoundTracker(opt)
-        pr = Progress(n, f"woundheal track {Path(input).name}", progress)
+        pr = Progress(n, f"woundheal track {label}", progress)
         results, thumbs, titles = [], [], []
         shape0 = None
         mask_writer = None
@@ -280,7 +286,7 @@ def track_dataset(input, out_dir, pixel_size: float | None = None, interval: flo
                 r.centroid_px = (r.centroid_px[0] * b, r.centroid_px[1] * b)
         ds = build_dataset(results, t, time_unit=tunit, pixel_size=pixel_size, names=src.names,
                            attrs={
-                               "input": str(Path(input).absolute()), "input_kind": src.kind,
+                               "input": where, "input_kind": src.kind,
                                "times_from": origin, "bin": b,
                                "texture_sigma_px": float(tr.sigma) * b,
                                "options": json.dumps(dataclasses.asdict(opt)),
@@ -330,7 +336,10 @@ def _write_outputs(folder: Path, ds, thumbs, titles, overlays: bool) -> None:
     tio.atomic_write(folder / "area.csv", lambda p: df.to_csv(p, index=False))
 
     fit = {k: _num(ds[k].values) for k in ("tau", "tau_se", "A0", "A0_se", "fit_n_frames",
-                                           "tau_nls", "tau_nls_se", "A0_nls", "A0_nls_se")}
+                                           "tau_nls", "tau_nls_se", "A0_nls", "A0_nls_se")
+           if k in ds}
+    fit["r2"] = _num(ds["tau_r2"].values) if "tau_r2" in ds else None
+    fit["n_frames"] = int(ds.sizes["frame"])
     fit.update({"tau_units": tunit, "A0_units": ds.attrs["area_units"],
                 "model": "A(t) = A0 exp(-t / tau)",
                 "window": "frames with A in [0.05, 1] x A(first frame)",
