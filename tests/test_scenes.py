@@ -43,7 +43,7 @@ def test_recording_does_not_change_the_dynamics(config, tmp_path):
 def _m(**kw):
     base = dict(sweep="s14/A", claim="C07", d_tc_rel=0.02, tc_full=100.0, tc_reduced=102.0,
                 tc_sem=5.0, n_censored_full=0, n_censored_reduced=0, d_area=0.01,
-                wall_ratio=0.6)
+                cost_ratio=0.6)
     base.update(kw)
     return base
 
@@ -66,5 +66,5 @@ def test_decide_censored_judges_the_area_curve(config):
 
 def test_decide_counts_lost_sharing(config):
     """A reduction that saves little per run loses once shared points need a second run."""
-    d = scenes.decide(config, _m(wall_ratio=0.97))
+    d = scenes.decide(config, _m(cost_ratio=0.97))
     assert d["decision"] == "not used"

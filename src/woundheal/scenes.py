@@ -39,16 +39,21 @@ __all__ = ["FULL_SCENE", "MODEL_CANDIDATES", "scene_label", "distinct_scenes",
 FULL_SCENE = dict(output_geometry=True, output_substrate=True, substrate_every=1,
                   strain_energy_every=1, frame_interval=10)
 
-#: figure/sweep -> (reduction name, Params overrides, claim, how the claim's tolerance is set,
-#: the grid point measured: the sweep's default-valued one). Only sweeps whose claims use
-#: closure time alone qualify for the rigid substrate; every other simulated sweep feeds <SE>,
-#: tractions or mu_eff (directly, or pooled by S6 and S11).
+#: figure/sweep -> the candidate reduction: its name, the Params overrides of the reduced and
+#: of the full run, the claim the sweep serves and how its tolerance is set, the grid point
+#: measured (the sweep's default-valued one), and the sweeps the claim compares it with (they
+#: must take the same reduction, or the claim would compare two models). Only sweeps whose
+#: claims use closure time alone qualify for the rigid substrate; every other simulated sweep
+#: feeds <SE>, tractions or mu_eff (directly, or pooled by S6 and S11).
 MODEL_CANDIDATES = {
-    "s14/A": ("rigid substrate", {"substrate": "rigid"}, "C07",
-              "relative 0.10 (C07: |t_c(N) - t_c(150)| / t_c(150) <= 0.10)", {"N": 150}),
-    "s7/B": ("rigid substrate", {"substrate": "rigid"}, "C61",
-             "the replicate SEM of t_c (C61 compares t_c(kappa*) with t_c(M) + SEM(M))",
-             {"kappa_star": 0.05}),
+    "s14/A": dict(name="rigid substrate", reduced={"substrate": "rigid"},
+                  full={"substrate": "elastic"}, claim="C07",
+                  tolerance="relative 0.10 (C07: |t_c(N) - t_c(150)| / t_c(150) <= 0.10)",
+                  at={"N": 150}, companions=()),
+    "s7/B": dict(name="rigid substrate", reduced={"substrate": "rigid"},
+                 full={"substrate": "elastic"}, claim="C61",
+                 tolerance="the replicate SEM of t_c (C61 compares t_c(kappa*) with t_c(M) + SEM(M))",
+                 at={"kappa_star": 0.05}, companions=("s7/B_modes",)),
 }
 
 
@@ -89,14 +94,19 @@ def _run(params: Mapping, seed: int, tissue_cache, keep_file: Path | None = None
     from .tissue import TissueError
 
     t0 = time.perf_counter()
+    c0 = time.process_time()
     try:
         ds = simulate(Params(**params), seed, tissue_cache=tissue_cache)
     except (SimulationError, TissueError) as e:
         # recorded, as the pipeline records it (on_simulation_error: record)
-        return dict(wall_s=time.perf_counter() - t0, bytes=math.nan, time=np.zeros(0),
+        return dict(wall_s=time.perf_counter() - t0, cpu_s=time.process_time() - c0,
+                    bytes=math.nan, time=np.zeros(0),
                     area=np.zeros(0), se=np.zeros(0), closure_time=math.nan, n_steps=0,
                     error=str(e).split(". Parameters")[0])
     wall = time.perf_counter() - t0 - float(ds.attrs.get("tissue_time_s", 0.0))
+    # CPU time of this process: the runs are single-threaded, and unlike wall time it does not
+    # count other jobs on a shared machine (tissue from the cache: a few ms)
+    cpu = time.process_time() - c0
     nbytes = math.nan
     if keep_file is not None:
         from .atomic import atomic_write
@@ -104,7 +114,7 @@ def _run(params: Mapping, seed: int, tissue_cache, keep_file: Path | None = None
         atomic_write(keep_file, lambda tmp: ds.to_netcdf(tmp))
         nbytes = keep_file.stat().st_size
     a = np.asarray(ds["wound_area"].values, float)
-    return dict(wall_s=wall, bytes=nbytes, time=np.asarray(ds["time"].values, float),
+    return dict(wall_s=wall, cpu_s=cpu, bytes=nbytes, time=np.asarray(ds["time"].values, float),
                 area=a / a[0], se=np.asarray(ds["substrate_strain_energy"].values, float),
                 closure_time=float(ds["closure_time"].values),
                 n_steps=int(ds.attrs.get("n_steps", 0)))
@@ -149,11 +159,12 @@ def measure_outputs(config, params: Mapping | None = None, seed: int = 1, t_max:
             ref = r
         row = dict(label=s["label"], scene=json.dumps(s["scene"], sort_keys=True),
                    n_points=s["n_points"], n_runs=s["n_runs"], users=" ".join(s["users"]),
-                   wall_s=r["wall_s"], bytes=r["bytes"], wall_ratio=r["wall_s"] / ref["wall_s"],
+                   wall_s=r["wall_s"], cpu_s=r["cpu_s"], bytes=r["bytes"],
+                   cost_ratio=r["cpu_s"] / ref["cpu_s"],
                    bytes_ratio=r["bytes"] / ref["bytes"], d_area=_paired_change(ref, r, "area"),
                    d_se=_paired_change(ref, r, "se"), t_max=t_max, seed=seed)
         rows.append(row)
-        log(f"scene {row['label']:>14}: {row['wall_s']:.2f} s ({row['wall_ratio']:.2f} of full), "
+        log(f"scene {row['label']:>14}: {row['cpu_s']:.2f} s CPU ({row['cost_ratio']:.2f} of full), "
             f"{row['bytes'] / 1e6:.1f} MB, dA = {row['d_area']:.2g}, dSE = {row['d_se']:.2g}")
     return rows
 
@@ -168,7 +179,8 @@ def measure_model_reduction(config, sweep: str, n_seeds: int = 3, tissue_cache=N
     |Delta A/A(0)|, and the wall-time ratio reduced / full."""
     from . import pipeline
 
-    name, override, claim, tol, at = MODEL_CANDIDATES[sweep]
+    cand = MODEL_CANDIDATES[sweep]
+    name, claim, tol, at = cand["name"], cand["claim"], cand["tolerance"], cand["at"]
     fig, sw = sweep.split("/")
     g = pipeline.expand_grid(config, fig)
     g = g[g["sweep"] == sw]
@@ -179,14 +191,15 @@ def measure_model_reduction(config, sweep: str, n_seeds: int = 3, tissue_cache=N
         hit = hit[np.isclose(hit[k].astype(float), float(v))] if k in hit else hit.iloc[:0]
     # reduced scales may thin the default value away: then the sweep's first point
     row = (hit if not hit.empty else g).iloc[0]
-    params = {**json.loads(row["params"]), **json.loads(row["scene"])}
+    # the full run is the unreduced model even where the config already uses the reduction
+    params = {**json.loads(row["params"]), **json.loads(row["scene"]), **cand["full"]}
     t_cap = float(params.get("t_max", 360.0))
     pts = g[g["run_id"] == row["run_id"]].sort_values("replicate")
     seeds = [int(x) for x in pts["seed"]][:n_seeds]
     full, red = [], []
     _run({**params, "t_max": 1.0}, seeds[0], tissue_cache)   # JIT out of the timings
     for s in seeds:
-        f, r = _run(params, s, tissue_cache), _run({**params, **override}, s, tissue_cache)
+        f, r = _run(params, s, tissue_cache), _run({**params, **cand["reduced"]}, s, tissue_cache)
         if "error" in f or "error" in r:
             log(f"{sweep} seed {s}: left out ({f.get('error') or r.get('error')})")
             continue
@@ -206,11 +219,13 @@ def measure_model_reduction(config, sweep: str, n_seeds: int = 3, tissue_cache=N
                d_tc_rel=float(abs(tc_r.mean() - tc_f.mean()) / tc_f.mean()),
                d_area=float(np.nanmax([_paired_change(f, r, "area") for f, r in zip(full, red)])),
                wall_full_s=float(sum(r["wall_s"] for r in full)),
-               wall_reduced_s=float(sum(r["wall_s"] for r in red)))
-    out["wall_ratio"] = out["wall_reduced_s"] / out["wall_full_s"]
+               wall_reduced_s=float(sum(r["wall_s"] for r in red)),
+               cpu_full_s=float(sum(r["cpu_s"] for r in full)),
+               cpu_reduced_s=float(sum(r["cpu_s"] for r in red)))
+    out["cost_ratio"] = out["cpu_reduced_s"] / out["cpu_full_s"]
     out.update(decide(config, out))
     log(f"{sweep} {name}: t_c {out['tc_full']:.1f} -> {out['tc_reduced']:.1f} min "
-        f"(|d| {100 * out['d_tc_rel']:.1f} %, SEM {sem:.1f}), wall x{out['wall_ratio']:.2f}: "
+        f"(|d| {100 * out['d_tc_rel']:.1f} %, SEM {sem:.1f}), CPU x{out['cost_ratio']:.2f}: "
         f"{out['decision']}")
     return out
 
@@ -233,22 +248,44 @@ def decide(config, m: Mapping) -> dict:
         # the wound-area curve instead, against the same relative tolerance
         inside = inside and m["d_area"] <= 0.10
         tol += f"; censored runs, so also max |dA/A0| = {m['d_area']:.3f} <= 0.10"
-    rt = pipeline.run_table(config)
-    g = pipeline.expand_grid(config, fig)
-    ids = set(g[g["sweep"] == sw]["run_id"])
+    # sharing is judged on the config without the reduction (where it is already applied, the
+    # reduced points no longer share and would hide the cost of the runs they stopped sharing)
+    base = _without_reduction(config, [m["sweep"], *MODEL_CANDIDATES[m["sweep"]]["companions"]])
+    rt = pipeline.run_table(base)
+    ids = set()
+    for sweep in [m["sweep"], *MODEL_CANDIDATES[m["sweep"]]["companions"]]:
+        f_, s_ = sweep.split("/")
+        g = pipeline.expand_grid(base, f_)
+        ids |= set(g[g["sweep"] == s_]["run_id"])
     sub = rt[rt["run_id"].isin(ids)]
-    shared = int(sum(len(u.split()) > 1 for u in sub["users"]))
+    users = [len([u for u in us.split() if u not in (m["sweep"], *MODEL_CANDIDATES[m["sweep"]]["companions"])])
+             for us in sub["users"]]
+    shared = int(sum(u > 0 for u in users))
     reps = sub["n_replicates"].to_numpy()
-    users = [len(u.split()) for u in sub["users"]]
     # runs after the reduction: every point gets a reduced run; shared points keep the full one
     before = float(reps.sum())
-    after = float(reps.sum() * m["wall_ratio"] + sum(r for r, u in zip(reps, users) if u > 1))
+    after = float(reps.sum() * m["cost_ratio"] + sum(r for r, u in zip(reps, users) if u > 0))
     net = 1.0 - after / before
     use = bool(inside and net > 0.05)
+    comp = MODEL_CANDIDATES[m["sweep"]]["companions"]
     why = (f"change {100 * m['d_tc_rel']:.1f} % ({'inside' if inside else 'outside'} {tol}); "
-           f"{shared} of {len(sub)} points shared with other sweeps; net saving {100 * net:.0f} %")
+           f"{shared} of {len(sub)} points" + (f" (with {', '.join(comp)}, which the claim compares "
+                                              "and must take the same model)" if comp else "")
+           + f" shared with other sweeps; net saving {100 * net:.0f} %")
     return dict(decision="use" if use else "not used", why=why, net_saving=net,
                 shared_points=shared, n_points=int(len(sub)))
+
+
+def _without_reduction(config, sweeps):
+    """A copy of ``config`` in which ``sweeps`` hold no ``substrate`` of their own."""
+    import copy
+
+    c = copy.deepcopy(config)
+    for sweep in sweeps:
+        f, s = sweep.split("/")
+        sw = c["figures"][f]["sweeps"][s]
+        (sw.get("held") or {}).pop("substrate", None)
+    return c
 
 
 def scene_figure(outputs: Sequence[Mapping], reductions: Sequence[Mapping]):
@@ -263,7 +300,7 @@ def scene_figure(outputs: Sequence[Mapping], reductions: Sequence[Mapping]):
     ax = axes[0]
     lab = [f"{r['label']}\n({r['n_runs']} runs)" if r["n_runs"] else r["label"] for r in outputs]
     x = np.arange(len(outputs))
-    ax.bar(x - 0.2, [r["wall_ratio"] for r in outputs], 0.4, label="wall time")
+    ax.bar(x - 0.2, [r["cost_ratio"] for r in outputs], 0.4, label="CPU time")
     ax.bar(x + 0.2, [r["bytes_ratio"] for r in outputs], 0.4, label="trajectory bytes")
     ax.set_xticks(x, lab, fontsize=7)
     ax.set_ylabel("relative to the full scene")
@@ -274,12 +311,12 @@ def scene_figure(outputs: Sequence[Mapping], reductions: Sequence[Mapping]):
     ax.legend(fontsize=7)
     ax = axes[1]
     for r in reductions:
-        ax.scatter(r["wall_ratio"], 100 * r["d_tc_rel"], s=30)
+        ax.scatter(r["cost_ratio"], 100 * r["d_tc_rel"], s=30)
         ax.annotate(f"{r['sweep']} ({r['reduction']}): {r['decision']}",
-                    (r["wall_ratio"], 100 * r["d_tc_rel"]), fontsize=7, xytext=(4, 4),
+                    (r["cost_ratio"], 100 * r["d_tc_rel"]), fontsize=7, xytext=(4, 4),
                     textcoords="offset points")
     ax.axhline(10, color="0.5", lw=0.6, ls=":")
-    ax.set_xlabel("wall time, reduced / full")
+    ax.set_xlabel("CPU time, reduced / full")
     ax.set_ylabel(r"$|\Delta t_c| / t_c$ (%)")
     ax.set_title("model reductions (paired seeds)", fontsize=9)
     return fig
