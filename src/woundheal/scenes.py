@@ -109,9 +109,9 @@ def _run(params: Mapping, seed: int, tissue_cache, keep_file: Path | None = None
     cpu = time.process_time() - c0
     nbytes = math.nan
     if keep_file is not None:
-        from .atomic import atomic_write
+        from .trajectory import write
 
-        atomic_write(keep_file, lambda tmp: ds.to_netcdf(tmp))
+        write(ds, keep_file)   # as the pipeline writes it (compressed)
         nbytes = keep_file.stat().st_size
     a = np.asarray(ds["wound_area"].values, float)
     return dict(wall_s=wall, cpu_s=cpu, bytes=nbytes, time=np.asarray(ds["time"].values, float),
