@@ -36,8 +36,11 @@ def test_recording_does_not_change_the_dynamics(config, tmp_path):
     for r in rows:
         assert r["d_area"] == 0.0, r["label"]
         assert r["d_se"] == 0.0, r["label"]
+    # a 3-minute run is dominated by the constant lattice part (1.3 MB); still, recording less
+    # writes less, and the full scene writes the most
     scal = next(r for r in rows if r["label"] == "scalars")
-    assert scal["bytes_ratio"] < 0.5          # no geometry, no displacements
+    assert scal["bytes_ratio"] < 0.8
+    assert max(r["bytes"] for r in rows) == rows[0]["bytes"]
 
 
 def _m(**kw):
