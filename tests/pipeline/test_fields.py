@@ -88,3 +88,14 @@ def test_figures_without_fields_say_so(config):
     for fig in ("fig1", "fig4", "s13"):
         from woundheal.figures import plot
         plot(fig, synthetic_summary(config, fig), fields={})
+
+
+def test_velocity_field_has_velocities_past_the_end_of_a_short_run(tiny_run):
+    """Fig 4A asks for 30 min; a 3-minute run gives its last frame with a velocity (the central
+    difference is NaN on the very last frame)."""
+    wd, _ = tiny_run
+    paths = _cf_runs(wd)
+    snap = F.FIELD_FUNCS["velocity_field"](paths)
+    f = obs.frames(paths[0])
+    assert float(snap["time"][0]) == pytest.approx(f.time[-2])
+    assert np.isfinite(snap["vx"].values[0]).sum() > 0.9 * f.n_cells

@@ -82,14 +82,16 @@ def kymographs(paths, bin_width: float = 2.0, r_max: float = KYMO_R_MAX) -> xr.D
 
 
 def snapshots(paths, times: Sequence[float] = FIG1C_TIMES, replicate: str = "median",
-              traction_stride: int = 3) -> xr.Dataset:
+              traction_stride: int = 3, interior: bool = False) -> xr.Dataset:
     """One replicate's tissue at the frames nearest ``times`` (min): cell polygons (um, NaN
     padded over ``corner``), cell modes (0 bulk, 1 crawling, 2 purse-string), centroids and
     centroid velocities (um/hr), and, with substrate output, the grid-method traction Tx, Ty
     (Pa, cell on substrate) subsampled every ``traction_stride`` grid points (Fig 1C, 4A).
     ``replicate="median"`` picks the replicate with the median closure time (spec 1, Fig 1C);
     an int picks that replicate (among the usable ones). Times past the end of the run take its
-    last frame. Failed replicates are left out (:func:`_usable`)."""
+    last frame; ``interior=True`` keeps to the frames that have a velocity (the centroid
+    velocity is a central difference, NaN on the first and last frame). Failed replicates are
+    left out (:func:`_usable`)."""
     fr, why = _usable(paths)
     if not fr:
         return _empty(why)
@@ -98,6 +100,8 @@ def snapshots(paths, times: Sequence[float] = FIG1C_TIMES, replicate: str = "med
     f.require_geometry()
     want = np.asarray(times, dtype=float)
     idx = np.array([int(np.argmin(np.abs(f.time - t))) for t in want])
+    if interior and f.n_frames > 2:
+        idx = np.clip(idx, 1, f.n_frames - 2)
     return _snapshot(f, idx, want, k, traction_stride)
 
 
@@ -565,7 +569,7 @@ FIELD_FUNCS: dict[str, Callable] = {
     "snapshots": snapshots,
     "theta": theta,
     "cvv": velocity_correlation,
-    "velocity_field": lambda paths: snapshots(paths, times=(30.0,), replicate=0),
+    "velocity_field": lambda paths: snapshots(paths, times=(30.0,), replicate=0, interior=True),
     "edge_curvature": edge_curvature,
     "wound_outlines": wound_outlines,
     "velocity_field_half": lambda paths: snapshot_at_fraction(paths, (0.5,)),
