@@ -8,7 +8,7 @@ from ._core import NotRun, Outcome, Part, check, fmt
 from ._data import ALPHA, censor_note, frac_needed, mode_sel, mw_part, reps, spearman, var
 
 KYMO = ("velocity kymographs (bin-mean v_r, |v_theta| over time and distance) are not in the "
-        "summaries: woundheal.observables.velocity_kymograph needs the trajectories (Fig 1D-E not drawn yet)")
+        "summaries; Fig 1D-E draws them from results/fig1/fields.nc, which the claim checks do not read yet")
 
 
 @check("C13", "t <= 0.15 t_c, k_p = 4: Spearman rho(d, bin-mean |v_r|) < 0 and rho(d, bin-mean |v_theta|) < 0, "
@@ -201,4 +201,5 @@ def c26(s):
 @check("C27", "per mode: min C_vv over r in [2R, 2R + 40 um] at 0.3 t_c < -0.05 (PS: in >= 4 of 5 replicates)")
 def c27(s):
     s.sweep("s13", "AC")
-    raise NotRun("C_vv(r) curves are not in the summaries (only the correlation lengths)")
+    raise NotRun("C_vv(r) curves are not in the summaries (only the correlation lengths); S13 Fig "
+                 "draws them from results/s13/fields.nc, which the claim checks do not read yet")
