@@ -3,11 +3,10 @@ import math
 
 import numpy as np
 import pytest
-import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from woundheal import traction as TR
-from woundheal.substrate import boundary_nodes, lattice_springs, make_lattice
+from woundheal.substrate import boundary_nodes, lattice_springs, linear_stiffness, make_lattice
 
 E_S, NU, H_S = 4.0, 1.0 / 3.0, 5.0
 A_DEF = math.sqrt(2.0 / (math.sqrt(3.0) * 0.6))
@@ -109,32 +108,13 @@ def test_smooth_radial_field_matches_continuum(law):
     assert np.all(tr[near] > 0)
 
 
-def _linear_stiffness(lat, k_s):
-    """Stiffness matrix of the spring network about its reference state."""
-    sa, sb = lattice_springs(lat)
-    x0, y0 = lat.reference_positions()
-    ex = x0[sb] - x0[sa]
-    ey = y0[sb] - y0[sa]
-    l = np.hypot(ex, ey)
-    ex, ey = ex / l, ey / l
-    blocks = [(ex * ex, 0, 0), (ex * ey, 0, 1), (ey * ex, 1, 0), (ey * ey, 1, 1)]
-    rows, cols, vals = [], [], []
-    for v, i, j in blocks:
-        for p, q, sgn in ((sa, sa, 1), (sb, sb, 1), (sa, sb, -1), (sb, sa, -1)):
-            rows.append(2 * p + i)
-            cols.append(2 * q + j)
-            vals.append(sgn * k_s * v)
-    n = 2 * lat.n_nodes
-    return sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n, n))
-
-
 @pytest.fixture(scope="module")
 def point_load():
     lat = make_lattice(-35, 35, -35, 35, A_DEF)
     k_s = math.sqrt(3.0) * E_S * H_S / 2.0
-    Kmat = _linear_stiffness(lat, k_s)
-    fixed = boundary_nodes(lat)
     x0, y0 = lat.reference_positions()
+    Kmat = linear_stiffness(x0, y0, *lattice_springs(lat), k_s)
+    fixed = boundary_nodes(lat)
     load = int(np.argmin(x0 ** 2 + y0 ** 2))
     F = np.array([3e-3, -2e-3])  # nN; small so the nonlinear springs stay linear
     free = np.repeat(~fixed, 2)

@@ -31,6 +31,8 @@ import math
 import numpy as np
 from numba import njit
 
+from .substrate import linear_stiffness
+
 __all__ = ["stability_limits", "rigid_bond_step", "explicit_bond_forces", "euler_move", "L0_PIN", "QuasiStaticSubstrate",
            "rigid_bond_move_given_nodes"]
 
@@ -115,23 +117,8 @@ class QuasiStaticSubstrate:
     previous step's V. Units: nN, um, hr."""
 
     def __init__(self, r0x, r0y, sa, sb, k_s, fixed):
-        import scipy.sparse as sp
-
         n = r0x.size
-        ex = r0x[sb] - r0x[sa]
-        ey = r0y[sb] - r0y[sa]
-        L = np.hypot(ex, ey)
-        ex, ey = ex / L, ey / L
-        blocks = [(ex * ex, 0, 0), (ex * ey, 0, 1), (ey * ex, 1, 0), (ey * ey, 1, 1)]
-        rows, cols, vals = [], [], []
-        for val, di, dj in blocks:
-            v = k_s * val
-            for (p, q, s) in ((sa, sa, 1.0), (sb, sb, 1.0), (sa, sb, -1.0), (sb, sa, -1.0)):
-                rows.append(2 * p + di)
-                cols.append(2 * q + dj)
-                vals.append(s * v)
-        K = sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
-                          shape=(2 * n, 2 * n))
+        K = linear_stiffness(r0x, r0y, sa, sb, k_s)
         free = np.repeat(~np.asarray(fixed, bool), 2)
         self.free = free
         self.K = K

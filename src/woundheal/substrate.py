@@ -18,7 +18,8 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-__all__ = ["Lattice", "make_lattice", "lattice_springs", "spring_forces", "spring_energy",
+__all__ = ["Lattice", "make_lattice", "lattice_springs", "linear_stiffness", "spring_forces",
+           "spring_energy",
            "NodeGrid", "build_node_grid", "nearest_node", "nearest_node_lattice", "boundary_nodes"]
 
 
@@ -75,6 +76,28 @@ def lattice_springs(lat: Lattice) -> tuple[np.ndarray, np.ndarray]:
     a = np.concatenate([p[0] for p in pairs]).astype(np.int64)
     b = np.concatenate([p[1] for p in pairs]).astype(np.int64)
     return a, b
+
+
+def linear_stiffness(r0x, r0y, sa, sb, k_s):
+    """Small-strain stiffness matrix K (nN/um, scipy CSR, 2n x 2n, rows and columns ordered
+    x0, y0, x1, y1, ...) of the springs (sa, sb) about the node positions (r0x, r0y): the
+    spring force on the nodes is -K u for displacements u (um)."""
+    import scipy.sparse as sp
+
+    n = r0x.size
+    ex = r0x[sb] - r0x[sa]
+    ey = r0y[sb] - r0y[sa]
+    L = np.hypot(ex, ey)
+    ex, ey = ex / L, ey / L
+    rows, cols, vals = [], [], []
+    for val, di, dj in ((ex * ex, 0, 0), (ex * ey, 0, 1), (ey * ex, 1, 0), (ey * ey, 1, 1)):
+        v = k_s * val
+        for (p, q, sgn) in ((sa, sa, 1.0), (sb, sb, 1.0), (sa, sb, -1.0), (sb, sa, -1.0)):
+            rows.append(2 * p + di)
+            cols.append(2 * q + dj)
+            vals.append(sgn * v)
+    return sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                         shape=(2 * n, 2 * n))
 
 
 def boundary_nodes(lat: Lattice) -> np.ndarray:

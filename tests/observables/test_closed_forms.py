@@ -15,7 +15,6 @@ import math
 
 import numpy as np
 import pytest
-import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 import xarray as xr
 from hypothesis import HealthCheck, given, settings
@@ -24,7 +23,7 @@ from hypothesis import strategies as st
 import woundheal.observables as O
 from woundheal import traction as TR
 from woundheal.observables.kinematics import guidance_from_arrays, signed_angle
-from woundheal.substrate import boundary_nodes, lattice_springs
+from woundheal.substrate import boundary_nodes, lattice_springs, linear_stiffness
 from synthetic import analytic_closure_time, make_gas_trajectory, make_trajectory
 
 PA = 1e3  # Pa per kPa
@@ -177,22 +176,6 @@ def test_paper_law_against_the_spring_network_both_ways(base):
 
 # ------------------------------------------------------------------ point force
 
-def _linear_stiffness(lat, k_s):
-    sa, sb = lattice_springs(lat)
-    x0, y0 = lat.reference_positions()
-    ex, ey = x0[sb] - x0[sa], y0[sb] - y0[sa]
-    ln = np.hypot(ex, ey)
-    ex, ey = ex / ln, ey / ln
-    rows, cols, vals = [], [], []
-    for v, i, j in ((ex * ex, 0, 0), (ex * ey, 0, 1), (ey * ex, 1, 0), (ey * ey, 1, 1)):
-        for p, q, sgn in ((sa, sa, 1), (sb, sb, 1), (sa, sb, -1), (sb, sa, -1)):
-            rows.append(2 * p + i)
-            cols.append(2 * q + j)
-            vals.append(sgn * k_s * v)
-    n = 2 * lat.n_nodes
-    return sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n, n))
-
-
 @pytest.fixture(scope="module")
 def point_load():
     """The equilibrium of the (linearised) spring mesh, outer ring clamped, under a force F (nN)
@@ -206,7 +189,7 @@ def point_load():
     _, _, cx, cy = f.cells
     load = int(np.argmin((x0 - cx[0, 15]) ** 2 + (y0 - cy[0, 15]) ** 2))
     F = np.array([4e-3, -3e-3])  # nN: small, so the nonlinear springs stay linear
-    Kmat = _linear_stiffness(lat, math.sqrt(3.0) * E_s * h_s / 2.0)
+    Kmat = linear_stiffness(x0, y0, *lattice_springs(lat), math.sqrt(3.0) * E_s * h_s / 2.0)
     free = np.repeat(~boundary_nodes(lat), 2)
     rhs = np.zeros(2 * lat.n_nodes)
     rhs[2 * load:2 * load + 2] = F

@@ -30,6 +30,12 @@ def test_repository_config_is_valid():
     (lambda c: c["figures"].update(fig9={"sweeps": {"A": {"grid": {}}}}), "fig9"),
     (lambda c: c["figures"]["fig3"]["sweeps"]["F"]["scene"].update(output_geometry="yes"), "yes"),
     (lambda c: c["seeds"].update(base=-1), "-1"),
+    # the videos section (woundheal.video, docs/pipeline.md "Videos")
+    (lambda c: c["videos"].update(fsp=12), "fsp"),
+    (lambda c: c["videos"]["s1"].update(tractons=True), "tractons"),
+    (lambda c: c["videos"]["s2"]["panels"][0].update(selekt={"mode": "PS"}), "selekt"),
+    (lambda c: c["videos"].update(format="avi"), "avi"),
+    (lambda c: c["videos"]["s1"].update(panels=[]), "panels"),
 ])
 def test_schema_rejects(mutate, needle):
     cfg = _raw()

@@ -8,16 +8,12 @@ import subprocess
 
 import numpy as np
 import pytest
-import yaml
-from snakemake.exceptions import WorkflowError
-from snakemake.utils import validate
 
 from woundheal import pipeline, video
 
-from .conftest import ROOT, snakemake, workdir_with_config
+from .conftest import snakemake, workdir_with_config
 from .test_dryrun import job_stats
 
-SCHEMA = str(ROOT / "workflow" / "schemas" / "config.schema.yaml")
 # 1.5 simulated min: 25 steps, 4 frames with geometry and substrate displacements
 TINY = dict(N=30, t_max=1.5, relax_time=0.5, output_geometry=True, output_substrate=True,
             substrate_every=1, k_p=4.0)
@@ -33,11 +29,6 @@ def trajectories(tmp_path_factory):
     mixed = write(simulate(Params(**TINY), seed=1), d / "mixed.nc")
     purse = write(simulate(Params(**dict(TINY, k_p=1000.0, output_substrate=False)), seed=2), d / "ps.nc")
     return mixed, purse
-
-
-def _raw():
-    with open(ROOT / "config" / "config.yaml") as fh:
-        return yaml.safe_load(fh)
 
 
 # ------------------------------------------------------------------ frame data
@@ -196,21 +187,6 @@ def test_reduced_scale_simulates_dropped_points_for_the_videos():
     s2 = json.loads(panels["s2"][0]["run"]["params"] if "run" in panels["s2"][0]
                     else table.set_index("run_id").loc[panels["s2"][0]["run_id"], "params"])
     assert s2["k_p"] == 1000.0 and s2["N"] == 40
-
-
-@pytest.mark.parametrize("mutate, needle", [
-    (lambda c: c["videos"].update(fsp=12), "fsp"),
-    (lambda c: c["videos"]["s1"].update(tractons=True), "tractons"),
-    (lambda c: c["videos"]["s2"]["panels"][0].update(selekt={"mode": "PS"}), "selekt"),
-    (lambda c: c["videos"].update(format="avi"), "avi"),
-    (lambda c: c["videos"]["s1"].update(panels=[]), "panels"),
-])
-def test_schema_rejects_video_keys(mutate, needle):
-    cfg = _raw()
-    mutate(cfg)
-    with pytest.raises(WorkflowError) as e:
-        validate(cfg, SCHEMA)
-    assert needle in str(e.value)
 
 
 def _params_panel(video_entry, params):
