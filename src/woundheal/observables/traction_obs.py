@@ -444,36 +444,27 @@ def traction_comparison(traj, times=(30.0, 36.0, 42.0), laws=("paper", "network"
     The figures use the paper's law (spec A27); C09 asks which of the two laws agrees better
     with the springs."""
     f = frames(traj)
-    if not f.has_substrate:
-        raise ValueError(NO_SUBSTRATE)
-    h = _hg(f, h_g)
-    sel = _select_substrate_frames(f, times)
-    E_s, nu, h_s = f.substrate_constants()
-    lat = f.lattice
-    x0, y0 = lat.reference_positions()
-    L, T = len(laws), sel.size
-    res = {k: np.full((L, T), np.nan) for k in ("rel_rms", "r_x", "r_y", "n_nodes")}
+    # the node fields of each law (direct_traction_field) are the two sides of the comparison
+    nodes = {law: direct_traction_field(f, times, law, h_g) for law in laws}
+    d0 = nodes[laws[0]]
+    h = float(d0.attrs["grid_spacing_um"])
+    T = d0.sizes["time"]
+    res = {k: np.full((len(laws), T), np.nan) for k in ("rel_rms", "r_x", "r_y", "n_nodes")}
     bond = np.full(T, np.nan)
-    for j, s in enumerate(sel):
-        t = int(f.substrate_frames[s])
-        ux, uy = f.displacement(s)
-        tcx, tcy = TR.direct_tractions(ux, uy, lat, E_s, h_s)
-        mask = np.ones(lat.n_nodes, bool)
-        if f.has_geometry:
-            mask = K.points_in_cells(x0 + ux, y0 + uy, f.cv[t], f.vx[t], f.vy[t]) >= 0
-            if "vertex_node" in f.ds and "vertex_bond_fx" in f.ds:
-                bx, by = TR.bond_tractions(f.ds["vertex_node"].values[t], f.ds["vertex_bond_fx"].values[t],
-                                           f.ds["vertex_bond_fy"].values[t], lat)
-                bond[j] = TR.compare_tractions(tcx, tcy, bx, by, mask, threshold)["rel_rms"]
+    tcx, tcy = d0["Tx_direct"].values, d0["Ty_direct"].values
+    for j in range(T):
+        mask = (d0["under_tissue"].values[j].astype(bool) if f.has_geometry
+                else np.ones(d0.sizes["node"], bool))
+        if d0.attrs["bonds_recorded"]:
+            bond[j] = TR.compare_tractions(tcx[j], tcy[j], d0["Tx_bond"].values[j],
+                                           d0["Ty_bond"].values[j], mask, threshold)["rel_rms"]
         for i, law in enumerate(laws):
-            g = TR.grid_fields(ux, uy, lat, E_s, nu, h_s, h, law)
-            tbx = TR.sample_grid(g["Tx"], g["x"], g["y"], x0, y0)
-            tby = TR.sample_grid(g["Ty"], g["x"], g["y"], x0, y0)
-            c = TR.compare_tractions(tbx, tby, tcx, tcy, mask, threshold)
+            c = TR.compare_tractions(nodes[law]["Tx_grid"].values[j], nodes[law]["Ty_grid"].values[j],
+                                     tcx[j], tcy[j], mask, threshold)
             for k in ("rel_rms", "r_x", "r_y"):
                 res[k][i, j] = c[k]
             res["n_nodes"][i, j] = c["n"]
-    co = {"law": list(laws), "time": f.time[f.substrate_frames[sel]]}
+    co = {"law": list(laws), "time": d0["time"].values}
     out = xr.Dataset(dict(
         rel_rms=da(res["rel_rms"], ("law", "time"), co, "1", "||T_grid - T_direct|| / ||T_direct||", figure="S15 Fig D"),
         r_x=da(res["r_x"], ("law", "time"), co, "1", "Pearson r of Tx, grid vs direct"),
