@@ -24,3 +24,17 @@ def atomic_write(path, writer: Callable[[Path], None]) -> Path:
             tmp.unlink()
         raise
     return path
+
+
+def write_json(obj, path) -> Path:
+    """``obj`` as indented JSON at ``path``, atomically (numpy scalars and arrays as numbers
+    and lists)."""
+    import json
+
+    def default(o):
+        if hasattr(o, "tolist"):     # numpy scalar or array
+            return o.tolist()
+        raise TypeError(f"{type(o).__name__} is not JSON serialisable")
+
+    text = json.dumps(obj, indent=1, default=default)
+    return atomic_write(path, lambda tmp: Path(tmp).write_text(text))

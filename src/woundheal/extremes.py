@@ -165,18 +165,18 @@ def scale_extra(config) -> dict:
 
 def corner_step(config, token: str, out, tissue_cache=None, log=print) -> Path:
     """Rule ``corner_run``: one corner at one k_p, both steps, as JSON."""
-    from .scenes import _write_json
+    from .atomic import write_json
 
     c, k = jobs()[token]
-    return _write_json(run_corner(c, k, tissue_cache=tissue_cache, extra=scale_extra(config),
+    return write_json(run_corner(c, k, tissue_cache=tissue_cache, extra=scale_extra(config),
                                   log=log), out)
 
 
 def passive_step(config, out, tissue_cache=None) -> Path:
-    from .scenes import _write_json
+    from .atomic import write_json
 
     t = 60.0 if config.get("scale", "paper") == "paper" else 3.0
-    return _write_json(passive_energy(t_max=t, tissue_cache=tissue_cache), out)
+    return write_json(passive_energy(t_max=t, tissue_cache=tissue_cache), out)
 
 
 def report_step(inputs: Sequence, passive_json, csv, png, pdf=None) -> None:

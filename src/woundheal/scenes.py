@@ -32,6 +32,8 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
+from .atomic import write_json
+
 __all__ = ["FULL_SCENE", "MODEL_CANDIDATES", "scene_label", "distinct_scenes",
            "measure_outputs", "measure_model_reduction", "decide", "scene_figure"]
 
@@ -323,21 +325,6 @@ def scene_figure(outputs: Sequence[Mapping], reductions: Sequence[Mapping]):
 
 
 # ---------------------------------------------------------------------------- pipeline steps
-def _json_default(o):
-    if isinstance(o, np.generic):
-        return o.item()
-    if isinstance(o, np.ndarray):
-        return o.tolist()
-    raise TypeError(type(o))
-
-
-def _write_json(obj, out) -> Path:
-    from .atomic import atomic_write
-
-    text = json.dumps(obj, indent=1, default=_json_default)
-    return atomic_write(out, lambda tmp: Path(tmp).write_text(text))
-
-
 def outputs_step(config, out, t_max: float | None = None, seed: int = 1, tissue_cache=None,
                  log=print) -> Path:
     """Rule ``scene_outputs``: :func:`measure_outputs` written as JSON (``t_max``: 60 min at the
@@ -346,14 +333,14 @@ def outputs_step(config, out, t_max: float | None = None, seed: int = 1, tissue_
         t_max = 60.0 if config.get("scale", "paper") == "paper" else 10.0
     rows = measure_outputs(config, seed=seed, t_max=t_max, tissue_cache=tissue_cache,
                            workdir=Path(out).parent / "scene_runs", log=log)
-    return _write_json(rows, out)
+    return write_json(rows, out)
 
 
 def reduction_step(config, sweep: str, out, tissue_cache=None, log=print) -> Path:
     """Rule ``scene_reduction``: :func:`measure_model_reduction` of one candidate as JSON (3
     seeds at the paper scale, 1 otherwise)."""
     n = 3 if config.get("scale", "paper") == "paper" else 1
-    return _write_json(measure_model_reduction(config, sweep, n, tissue_cache, log), out)
+    return write_json(measure_model_reduction(config, sweep, n, tissue_cache, log), out)
 
 
 def report_step(outputs_json, reduction_jsons: Sequence, csv, png, pdf=None) -> None:
