@@ -42,17 +42,13 @@ K_P = (0.0, 1000.0)
 
 def _one(params: Mapping, seed: int, tissue_cache) -> dict:
     from .params import Params
-    from .simulation import Simulation, SimulationError
-    from .tissue import TissueError
-    from .trajectory import Recorder
+    from .pipeline import _model_errors
+    from .simulation import simulate
 
     t0 = time.perf_counter()
     try:
-        sim = Simulation(Params(**params), seed, tissue_cache=tissue_cache)
-        rec = Recorder(sim)
-        sim.run(rec)
-        ds = rec.to_dataset(sim)
-    except (SimulationError, TissueError) as e:
+        ds = simulate(Params(**params), seed, tissue_cache=tissue_cache)
+    except _model_errors() as e:
         return dict(status="error", message=str(e).split(". Parameters")[0][:300],
                     wall_s=time.perf_counter() - t0)
     a = np.asarray(ds["wound_area"].values, float)
@@ -60,7 +56,7 @@ def _one(params: Mapping, seed: int, tissue_cache) -> dict:
                 if v in ds]
     folded = int(np.nanmax(ds["n_folded_cells"].values)) if "n_folded_cells" in ds else -1
     tc = float(ds["closure_time"].values)
-    return dict(status="closed" if np.isfinite(tc) else "censored", message=sim.stop_reason,
+    return dict(status="closed" if np.isfinite(tc) else "censored", message=ds.attrs["stop_reason"],
                 closure_time=tc, area_end=float(a[-1] / a[0]), max_folded=folded,
                 # SE(t) is NaN in frames where it is not computed; never infinite
                 energies_finite=bool(np.isfinite(energies[0]).all()
