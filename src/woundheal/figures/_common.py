@@ -209,15 +209,9 @@ def draw_tissue(ax, snap, s: int, traction: bool = True, velocity: bool = False,
     from matplotlib.collections import PolyCollection
     from matplotlib.patches import Patch
 
-    px = snap["poly_x"].values[s]
-    py = snap["poly_y"].values[s]
+    polys, cells = cell_polygons(snap, s)
     mode = snap["cell_mode"].values[s]
-    polys, cols = [], []
-    for c in range(px.shape[0]):
-        ok = np.isfinite(px[c])
-        if ok.sum() >= 3:
-            polys.append(np.column_stack([px[c][ok], py[c][ok]]))
-            cols.append(CELL_MODE_COLORS.get(int(mode[c]), "white"))
+    cols = [CELL_MODE_COLORS.get(int(mode[c]), "white") for c in cells]
     ax.add_collection(PolyCollection(polys, facecolors=cols, edgecolors="0.35", linewidths=0.3))
     q = None
     if traction and "Tx" in snap:
@@ -234,12 +228,7 @@ def draw_tissue(ax, snap, s: int, traction: bool = True, velocity: bool = False,
         ok = np.isfinite(vx) & np.isfinite(vy)
         q = ax.quiver(cx[ok], cy[ok], vx[ok], vy[ok], color="k", angles="xy", scale_units="xy",
                       scale=v_scale, width=0.004)
-    allx = px[np.isfinite(px)]
-    ally = py[np.isfinite(py)]
-    if allx.size:
-        ax.set_xlim(allx.min() - 2, allx.max() + 2)
-        ax.set_ylim(ally.min() - 2, ally.max() + 2)
-    ax.set_aspect("equal")
+    tissue_limits(ax, snap, s)
     ax.set_xticks([])
     ax.set_yticks([])
     ax.set_title(f"t = {float(snap['time'].values[s]):.0f} min", fontsize=9)
@@ -345,6 +334,16 @@ def cell_polygons(snap, s: int):
     return polys, np.array(cells, int)
 
 
+def tissue_limits(ax, snap, s: int, margin: float = 2.0):
+    """Axis limits around the whole tissue of snapshot ``s`` (um), equal aspect."""
+    allx = np.asarray(snap["poly_x"].values[s])
+    ally = np.asarray(snap["poly_y"].values[s])
+    if np.isfinite(allx).any():
+        ax.set_xlim(np.nanmin(allx) - margin, np.nanmax(allx) + margin)
+        ax.set_ylim(np.nanmin(ally) - margin, np.nanmax(ally) + margin)
+    ax.set_aspect("equal")
+
+
 def draw_cells_by(ax, snap, s: int, var: str, cmap="viridis", vmin=None, vmax=None):
     """Cells of snapshot ``s`` filled by the per-cell value ``var`` (e.g. the shape index q);
     returns the PolyCollection (for a colour bar). Axes in um, equal aspect, limits = tissue."""
@@ -355,12 +354,7 @@ def draw_cells_by(ax, snap, s: int, var: str, cmap="viridis", vmin=None, vmax=No
     pc = PolyCollection(polys, array=vals, cmap=cmap, edgecolors="0.25", linewidths=0.3)
     pc.set_clim(vmin, vmax)
     ax.add_collection(pc)
-    allx = np.asarray(snap["poly_x"].values[s])
-    ally = np.asarray(snap["poly_y"].values[s])
-    if np.isfinite(allx).any():
-        ax.set_xlim(np.nanmin(allx) - 2, np.nanmax(allx) + 2)
-        ax.set_ylim(np.nanmin(ally) - 2, np.nanmax(ally) + 2)
-    ax.set_aspect("equal")
+    tissue_limits(ax, snap, s)
     return pc
 
 

@@ -9,15 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from ._common import MODE_COLORS, MODE_NAMES, TC, draw_tissue, heatmap, new_figure, panel_label, \
-    unavailable
-
-
-def _point(ds, mode):
-    """The ``point`` of a fields dataset whose ``mode`` coordinate is ``mode`` (None if absent)."""
-    if ds is None or "mode" not in ds.coords:
-        return None
-    hit = np.flatnonzero(np.asarray(ds["mode"].values).astype(str) == mode)
-    return ds.isel(point=int(hit[0])) if hit.size else None
+    select_point, unavailable
 
 
 def plot(summary, fields=None):
@@ -28,7 +20,7 @@ def plot(summary, fields=None):
         ax = axes[0, k]
         if k == 0:
             panel_label(ax, "A")
-        snap = _point(vf, mode)
+        snap = select_point(vf, mode=mode)
         if snap is not None:
             draw_tissue(ax, snap, 0, traction=False, velocity=True, legend=(k == 0))
             ax.set_title(f"{MODE_NAMES[mode]}, t = {float(snap['time'].values[0]):.0f} min",
@@ -40,7 +32,7 @@ def plot(summary, fields=None):
     th = fields.get("AB/theta")
     if th is not None and "P_theta" in th:
         for mode in ("C", "PS", "M"):
-            d = _point(th, mode)
+            d = select_point(th, mode=mode)
             if d is None:
                 continue
             p = d["P_theta"]

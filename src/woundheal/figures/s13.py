@@ -7,8 +7,7 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ._common import MODE_NAMES, new_figure, panel_label, unavailable
-from .fig4 import _point
+from ._common import MODE_NAMES, new_figure, panel_label, select_point, unavailable
 
 
 def plot(summary, fields=None):
@@ -19,7 +18,7 @@ def plot(summary, fields=None):
     for k, mode in enumerate(("C", "PS", "M")):
         ax = axes[0, k]
         panel_label(ax, "ABC"[k])
-        d = _point(cv, mode)
+        d = select_point(cv, mode=mode)
         if d is None or "C_vv" not in d:
             unavailable(ax, f"C_vv ({mode})", "fields AC/cvv not built")
             continue
