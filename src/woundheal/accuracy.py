@@ -145,9 +145,8 @@ def run_knob_value(params: Mapping, seeds, out, tissue_cache=None, progress=None
     import xarray as xr
 
     from .params import Params
-    from .mesh import MeshError
-    from .simulation import SimulationError, simulate
-    from .tissue import TissueError
+    from .pipeline import _model_errors
+    from .simulation import simulate
 
     p = Params.from_dict(dict(params))
     # load every compiled kernel this configuration uses before timing anything: the first run
@@ -156,7 +155,7 @@ def run_knob_value(params: Mapping, seeds, out, tissue_cache=None, progress=None
 
     try:
         simulate(dataclasses.replace(p, N=20, R=4.0, t_max=min(p.t_max, 0.3), relax_time=0.0), seed=0)
-    except (SimulationError, TissueError, MeshError):
+    except _model_errors():
         pass
     recs = []
     for s in seeds:
@@ -164,7 +163,7 @@ def run_knob_value(params: Mapping, seeds, out, tissue_cache=None, progress=None
         try:
             ds = simulate(p, seed=int(s), tissue_cache=tissue_cache)
             r = _run_record(ds)
-        except (SimulationError, TissueError, MeshError) as e:  # model failures, recorded
+        except _model_errors() as e:  # model failures, recorded
             r = dict(tc=math.nan, mean_se=math.nan, wall=time.perf_counter() - t0, steps=-1,
                      t_end=math.nan, area=np.zeros(0), error=str(e).splitlines()[0][:400])
         recs.append(r)
