@@ -19,7 +19,7 @@ from .simulation import Simulation
 from .state import SimState
 from . import topology
 
-__all__ = ["single_cell_speed", "calibrate_f_p", "single_cell_state"]
+__all__ = ["single_cell_speed", "calibrate_f_p", "single_cell_state", "calibration_summary"]
 
 
 def single_cell_state(A0: float, P0: float, L_max: float) -> SimState:
@@ -100,3 +100,38 @@ def calibrate_f_p(target: float = 15.0, params: Params | None = None, seeds=(0, 
         else:
             hi = mid
     return mid, s
+
+
+def calibration_summary(seeds, params: Params | None = None, duration_min: float = 120.0,
+                        out=None, log=None):
+    """C03 as a pipeline step: the single-cell speed (um/hr) of one isolated crawling cell per seed,
+    as the sweep ``single_cell`` of the pseudo-figure ``methods`` (``results/methods/summary.nc``)
+    that :mod:`woundheal.claims` reads. ``seeds``: one per replicate (from the config's base,
+    :func:`woundheal.pipeline.seed_for`). Returns ``{"single_cell": Dataset}``; writes it
+    atomically to ``out`` when given."""
+    import xarray as xr
+
+    p = params or Params()
+    rows = []
+    for i, seed in enumerate(seeds):
+        r = single_cell_speed(p, int(seed), duration_min)
+        rows.append((r["speed"], r["speed_along"]))
+        if log is not None:
+            log.info("single cell %d/%d (seed %d): %.3f um/hr", i + 1, len(seeds), seed, r["speed"])
+    a = np.array(rows, dtype=float).reshape(-1, 2)
+    rep = np.arange(len(seeds))
+    ds = xr.Dataset(
+        dict(single_cell_speed=("replicate", a[:, 0], dict(units="um hr-1", long_name="centroid speed of an "
+                                "isolated crawling cell with fixed polarity", figure="Methods, C03")),
+             single_cell_speed_along=("replicate", a[:, 1], dict(units="um hr-1", long_name="its component "
+                                      "along the polarity", figure="Methods, C03")),
+             seed=("replicate", np.asarray(seeds, dtype=np.int64))),
+        coords=dict(replicate=rep))
+    ds.attrs.update(f_p_uN=float(p.f_p), duration_min=float(duration_min), transient_min=10.0,
+                    figure="methods", sweep="single_cell")
+    summary = {"single_cell": ds}
+    if out is not None:
+        from .pipeline import write_summary
+
+        write_summary(summary, out)
+    return summary

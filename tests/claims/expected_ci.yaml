@@ -12,7 +12,7 @@
 
 C01: {verdict: FAIL, reason: "model does not reproduce it: all 15 runs censored at 120 min (mixed not faster; MW p = 1)"}
 C02: {verdict: FAIL, reason: "model does not reproduce it: median t_c(k_p = 4) >= 120 min (5 of 5 censored), outside [45, 120]"}
-C03: {verdict: NOT RUN, reason: "single-cell set-up is not a pipeline sweep (woundheal.calibration), no summary"}
+C03: {verdict: FAIL, reason: "model does not reproduce it with the paper's f_p = 2 uN: an isolated crawling cell moves at about 3.1 um/hr (seeds of rule calibration), outside [10, 20]; f_p = 7.75 uN would give 14.6 um/hr (docs/model.md, Calibration)"}
 C04: {verdict: PASS, reason: "coverage 0 at k_p = 0, 1 at k_p = 1000, Spearman rho(k_p, coverage) ~0.96 at 5-40 min, monotone at k_p = 4 (the CI grid has only k_p = 0, 4, 1000; at paper scale, 8 k_p values x 5 replicates, it FAILs: the replicate-mean coverage dips by 0.06 between k_p = 0.5 and 1, above the 0.05 allowed; session 3)"}
 C16: {verdict: FAIL, reason: "model does not reproduce it: edge T_r stays outward at k_p = 4 (early +50 Pa, late +233 Pa in [0.6, 0.95] t_end)"}
 C17: {verdict: PASS, reason: "crawling edge T_r > 0 in 99 % of frames; band 10-30 um mean -13 Pa (3 of 5 replicates < 0: fragile)"}

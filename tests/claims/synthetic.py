@@ -90,6 +90,22 @@ def _cell(p, rep, rng, flip):
         mean_shape_index=3.7 + 0.5 * max(p["p0"] - 3.7, 0), sd_shape_index=0.2, mean_tissue_energy=100.0,
         mean_adhesion_energy=0.0, leading_edge_cells_initial=9.0, leading_edge_fractional_loss=0.1,
     )
+    # C13-C15: speeds fall with distance from the wound (the first 5-um bin empty, as in the
+    # model), the fast band narrows and |v_theta| near the edge drops; C27: opposite sides
+    # anti-correlated. Deterministic in the replicate (no draws: the other planted values keep
+    # their random streams).
+    for i in range(10):
+        d = (i + 0.5) * 5.0
+        prof = 20.0 * np.exp(-d / 15.0) if not flip else 2.0 + 0.3 * d
+        v[f"speed_profile_vr_{i:02d}"] = np.nan if i == 0 else prof * (1 + 0.01 * rep)
+        v[f"speed_profile_vt_{i:02d}"] = np.nan if i == 0 else 0.5 * prof * (1 + 0.01 * rep)
+        v[f"speed_profile_n_{i:02d}"] = 0.0 if i == 0 else 100.0
+    early, late = (20.0 + rep, 10.0 + rep) if not flip else (10.0 + rep, 20.0 + rep)
+    v.update(band_width_early=early, band_width_late=late, near_vtheta_early=early / 4, near_vtheta_late=late / 4,
+             near_ratio_early=early / 40, near_ratio_late=late / 40)
+    for j in range(20):
+        v[f"cvv_opposite_{j:02d}"] = (-0.15 if not flip else 0.05) * np.sin(np.pi * (j + 0.5) / 20) + 0.001 * rep
+    v["cvv_opposite_min"] = min(v[f"cvv_opposite_{j:02d}"] for j in range(20))
     # theta density: a peak at 0, wider for crawling with a bump at +-pi
     w = 20.0 if k >= 1000 else 60.0
     dens = np.exp(-0.5 * (THETA_CENTRES / w) ** 2)
@@ -181,5 +197,10 @@ def paper_world(flip=False, n_rep=5):
                                  seed=14, **kw)),
         "s10": dict(AF=make_sweep("s10", "AF", {"t1": [True, False]}, seed=15, **kw)),
     }
+    d["s13"] = dict(AC=make_sweep("s13", "AC", {"mode": modes3}, seed=16, **kw))
+    speeds = np.array([15.0, 14.0, 16.0]) if not flip else np.array([3.0, 3.1, 3.2])
+    d["methods"] = {"single_cell": xr.Dataset(
+        dict(single_cell_speed=("replicate", speeds), single_cell_speed_along=("replicate", speeds)),
+        coords=dict(replicate=[0, 1, 2]), attrs=dict(f_p_uN=2.0, figure="methods", sweep="single_cell"))}
     d["s11"] = {"fig2_AB": d["fig2"]["AB"], "fig3_AB": d["fig3"]["AB"], "fig4_CDE": d["fig4"]["CDE"]}
     return d

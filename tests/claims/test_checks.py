@@ -12,9 +12,10 @@ from woundheal.claims import FAIL, NOT_RUN, PASS
 
 from .synthetic import make_sweep, paper_world
 
-#: tier-1 claims whose effect the synthetic world plants (PASS) and reverses (FAIL)
+#: claims whose effect the synthetic world plants (PASS) and reverses (FAIL)
 PLANTED = ["C01", "C02", "C16", "C17", "C18", "C28", "C31", "C35", "C44", "C52", "C56", "C57", "C58",
-           "C66", "C67", "C68", "C69", "C70", "C71", "C77", "C82"]
+           "C66", "C67", "C68", "C69", "C70", "C71", "C77", "C82",
+           "C03", "C13", "C14", "C15", "C27"]
 #: planted in both worlds (the reversal keeps them)
 BOTH = ["C04", "C46", "C51", "C59", "C64", "C65", "C79"]
 

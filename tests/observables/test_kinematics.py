@@ -77,11 +77,42 @@ def test_velocity_kymograph_radial_flow(traj):
     assert np.argmax(prof) == 0  # fastest next to the wound (C13 shape)
 
 
+def test_speed_profile_band_width_and_near_edge_speeds_of_radial_inflow(traj):
+    """Incompressible inflow v_r = -R v / r (R = 15 - 14 t um, v = 14 um/hr): the early profile
+    falls with distance from the boundary as R v / (R + d), no swirl, and the band where |v_r|
+    exceeds half its edge value ends near d = R + 2 d_first (a 5-um bin)."""
+    lo, hi = 0.0, 10.0
+    prof = O.speed_profile(traj, lo, hi)
+    assert prof["abs_v_r"].attrs["units"] == "um hr-1" and prof["d"].attrs["units"] == "um"
+    occ = np.nonzero(prof["n"].values > 0)[0]
+    assert occ.size >= 3
+    vr = prof["abs_v_r"].values[occ]
+    assert np.all(np.diff(vr) < 0)
+    R = 15 - 14 * 5.0 / 60  # mid-window
+    for b, v in zip(occ, vr):
+        d = float(prof["d"][b])
+        assert v == pytest.approx(R * 14 / (R + d), rel=0.25)
+    assert np.nanmax(prof["abs_v_theta"].values) < 1e-9
+    w = O.radial_band_width(traj)
+    assert w.attrs["units"] == "um"
+    wv = w.values[1:30]
+    assert np.isfinite(wv).all()
+    # |v_r| halves where R + d = 2 (R + d_1), d_1 ~ 4.5 um the first ring's centroid distance:
+    # d ~ 23 um at R = 14, and the band narrows as R shrinks (C14's trend)
+    assert np.all((wv >= 17.5) & (wv <= 32.5))
+    assert np.all(np.diff(wv) <= 0) and wv[-1] < wv[0]
+    ne = O.near_edge_speeds(traj, lo, hi, d_near=10.0)
+    assert float(ne["abs_v_theta"]) < 1e-9 and float(ne["ratio"]) < 1e-9
+    assert float(ne["abs_v_r"]) == pytest.approx(float(np.average(vr[prof["d"].values[occ] < 10],
+                                                                  weights=prof["n"].values[occ][prof["d"].values[occ] < 10])), rel=1e-6)
+
+
 def test_swirl_gives_azimuthal_velocity():
     ds = make_trajectory(omega=0.5, t_max_min=6.0, displacement=None, with_substrate=False)
     k = O.velocity_kymograph(ds)
     assert np.nanmin(k["abs_v_theta"].values[1:-1]) > 0
     assert O.guidance(ds) == 1.0  # radial component still inward
+    assert float(O.near_edge_speeds(ds, 0.0, 6.0, d_near=20.0)["ratio"]) > 0
 
 
 def test_velocity_correlation_radial_flow(traj):

@@ -22,11 +22,28 @@ def report_figures():
     return [f for f in FIGURES if f in named or os.path.exists(f"results/{f}/summary.nc")]
 
 
+rule calibration:
+    # C03: an isolated crawling cell with fixed polarity, one run per seed (about 10 s each), as
+    # the pseudo-figure "methods" that the claim checks read (woundheal.calibration)
+    output:
+        "results/methods/summary.nc",
+    params:
+        seeds=[pipeline.seed_for(None, k, SEEDS["base"]) for k in range(3)],
+        overrides=config.get("defaults", {}),
+    log:
+        "results/logs/methods/calibration.log",
+    benchmark:
+        "results/benchmarks/methods/calibration.tsv"
+    script:
+        "../scripts/calibration.py"
+
+
 rule claims_report:
     input:
         # the S12 figure and its table (tracker.smk) when there are tracked datasets and S12 is
         # built or asked for; without data the report builds without them
         lambda w: [f"results/{f}/summary.nc" for f in report_figures()] + s12_for_report(),
+        rules.calibration.output,
     output:
         html=report("results/report/index.html", caption="../report/claims.rst", category="Claims"),
         csv=report("results/report/claims.csv", caption="../report/claims.rst", category="Claims"),

@@ -50,8 +50,16 @@ def c02(s):
 
 @check("C03", "isolated crawling cell with fixed polarity: centroid speed over 2 hr in [10, 20] um/hr")
 def c03(s):
-    raise NotRun("single-cell set-up (woundheal.calibration.single_cell_speed) is not a pipeline sweep: "
-                 "no summary to read; see the calibration notes")
+    g = s.sweep("methods", "single_cell")
+    v = reps(var(g, "single_cell_speed"))
+    if not len(v):
+        raise NotRun("no single-cell run")
+    m = float(np.mean(v))
+    return Outcome([Part("speed in [10, 20] um/hr", bool(10 <= m <= 20),
+                         f"mean {fmt(m)} um/hr over {len(v)} seeds (range {fmt(v.min())}-{fmt(v.max())}) at "
+                         f"f_p = {fmt(g.attrs.get('f_p_uN', float('nan')))} uN")],
+                   n=str(len(v)), note="woundheal.calibration.single_cell_speed after a 10-min transient "
+                   "(docs/model.md, Calibration)")
 
 
 @check("C04", "coverage = 0 at k_p = 0; >= 0.95 for t >= first step at k_p = 1000; Spearman rho(k_p, "

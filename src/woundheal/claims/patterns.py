@@ -7,27 +7,90 @@ from scipy import stats
 from ._core import NotRun, Outcome, Part, check, fmt
 from ._data import ALPHA, censor_note, frac_needed, mode_sel, mw_part, reps, spearman, var
 
-KYMO = ("velocity kymographs (bin-mean v_r, |v_theta| over time and distance) are not in the "
-        "summaries; Fig 1D-E draws them from results/fig1/fields.nc, which the claim checks do not read yet")
+PROFILE_BINS = 10
+OPPOSITE_BINS = 20
 
 
-@check("C13", "t <= 0.15 t_c, k_p = 4: Spearman rho(d, bin-mean |v_r|) < 0 and rho(d, bin-mean |v_theta|) < 0, "
-              "p < 0.05; first bin holds the maximum")
+def _profile(g, q):
+    """Replicate-pooled bin means of the early speed profile (weighted by samples per bin) and the
+    pooled sample counts, over the 5-um distance bins."""
+    n = np.array([np.nansum(np.asarray(var(g, f"speed_profile_n_{i:02d}").values, float)) for i in range(PROFILE_BINS)])
+    m = []
+    for i in range(PROFILE_BINS):
+        v = np.asarray(var(g, f"speed_profile_{q}_{i:02d}").values, float).ravel() if n[i] > 0 else np.zeros(0)
+        w = np.asarray(g[f"speed_profile_n_{i:02d}"].values, float).ravel() if n[i] > 0 else np.zeros(0)
+        ok = np.isfinite(v) & np.isfinite(w) & (w > 0)
+        m.append(float(np.sum(v[ok] * w[ok]) / np.sum(w[ok])) if ok.any() else np.nan)
+    return np.array(m), n
+
+
+@check("C13", "t <= 0.15 t_c, k_p = 4, 5-um bins of distance d from the wound boundary in [0, 50] um: Spearman "
+              "rho(d, bin-mean |v_r|) < 0 and rho(d, bin-mean |v_theta|) < 0, p < 0.05; the first occupied bin "
+              "holds the maximum")
 def c13(s):
-    s.sweep("fig1", "CF")
-    raise NotRun(KYMO)
+    g = s.sweep("fig1", "CF")
+    parts = []
+    for q, label in (("vr", "|v_r|"), ("vt", "|v_theta|")):
+        m, n = _profile(g, q)
+        occ = np.nonzero(np.isfinite(m))[0]
+        if occ.size < 3:
+            parts.append(Part(f"{label} falls with d", None, why="(fewer than 3 occupied distance bins)"))
+            continue
+        d = (occ + 0.5) * 5.0
+        rho, p = spearman(d, m[occ])
+        parts.append(Part(f"rho(d, {label}) < 0", bool(rho < 0 and p < ALPHA), f"rho = {fmt(rho)}, p = {fmt(p)}, "
+                          f"{occ.size} bins; profile {', '.join(fmt(x, 2) for x in m[occ])} um/hr", p=p))
+        k = int(occ[np.nanargmax(m[occ])])
+        parts.append(Part(f"max of {label} in the first occupied bin", bool(k == occ[0]),
+                          f"max in [{5 * k}, {5 * k + 5}) um, first occupied [{5 * occ[0]}, {5 * occ[0] + 5}) um"))
+    return Outcome(parts, n=str(g.sizes.get("replicate", 0)),
+                   note="first occupied bin instead of [0, 5) um: wound-edge centroids lie about half a cell from "
+                        "the boundary, so [0, 5) um is usually empty (docs/claims.md); "
+                        + (censor_note(g) + ", windows of censored runs use t_end" if censor_note(g) else ""))
 
 
-@check("C14", "band width w(t) of high |v_r|: mean over [0.6, 0.9] t_c < over [0.05, 0.3] t_c, paired")
+def _paired_lower(name, early, late, what):
+    """Spec C14: late < early paired across replicates; one-sided Wilcoxon p < 0.05 with >= 10
+    pairs, else every pair in the right direction (5 of 5)."""
+    e, l = np.asarray(early, float), np.asarray(late, float)
+    ok = np.isfinite(e) & np.isfinite(l)
+    e, l = e[ok], l[ok]
+    if len(e) < 5:
+        return Part(name, None, f"n = {len(e)}", why="(fewer than 5 replicates with both windows)")
+    k = int(np.sum(l < e))
+    txt = f"{what}: early {fmt(np.mean(e))}, late {fmt(np.mean(l))}, {k} of {len(e)} pairs lower"
+    if len(e) >= 10:
+        dd = e - l
+        p = float(stats.wilcoxon(dd, alternative="greater").pvalue) if np.any(dd != 0) else 1.0
+        return Part(name, bool(p < ALPHA), txt + f", Wilcoxon p = {fmt(p)}", p=p)
+    return Part(name, bool(k == len(e)), txt + " (need all)")
+
+
+@check("C14", "band width w(t) of high |v_r|: mean over [0.6, 0.9] t_c < over [0.05, 0.3] t_c, paired (one-sided "
+              "Wilcoxon p < 0.05 with 10 replicates, or 5 of 5)")
 def c14(s):
-    s.sweep("fig1", "CF")
-    raise NotRun(KYMO)
+    g = s.sweep("fig1", "CF")
+    part = _paired_lower("w late < early", reps_all(var(g, "band_width_early")), reps_all(var(g, "band_width_late")),
+                         "mean w (um)")
+    return Outcome([part], n=str(g.sizes.get("replicate", 0)),
+                   note="w(t) = first 5-um bin whose |v_r| drops below half the first occupied bin's (d_max = 50 um "
+                        "when none does); " + censor_note(g))
 
 
-@check("C15", "mean |v_theta| (d < 10 um) and |v_theta|/|v_r| lower in [0.6, 0.9] t_c than in [0.05, 0.3] t_c")
+@check("C15", "mean |v_theta| (d < 10 um) and |v_theta|/|v_r| lower in [0.6, 0.9] t_c than in [0.05, 0.3] t_c, "
+              "paired as C14")
 def c15(s):
-    s.sweep("fig1", "CF")
-    raise NotRun(KYMO)
+    g = s.sweep("fig1", "CF")
+    parts = [_paired_lower("|v_theta| late < early", reps_all(var(g, "near_vtheta_early")),
+                           reps_all(var(g, "near_vtheta_late")), "mean |v_theta| (um/hr)"),
+             _paired_lower("|v_theta|/|v_r| late < early", reps_all(var(g, "near_ratio_early")),
+                           reps_all(var(g, "near_ratio_late")), "ratio")]
+    return Outcome(parts, n=str(g.sizes.get("replicate", 0)), note=censor_note(g))
+
+
+def reps_all(da):
+    """Replicate-level values of a 1-d DataArray, NaN kept (so that pairs stay aligned)."""
+    return np.asarray(da.values, dtype=float).ravel()
 
 
 def _share(x, need_frac=(4, 5)):
@@ -198,8 +261,25 @@ def c26(s):
     return Outcome(parts, note="crossing searched from the first C_vv maximum (docs/observables.md), replicate mean")
 
 
-@check("C27", "per mode: min C_vv over r in [2R, 2R + 40 um] at 0.3 t_c < -0.05 (PS: in >= 4 of 5 replicates)")
+@check("C27", "per mode: min over r in [2R, 2R + 40 um] of the replicate-mean C_vv(r) at 0.3 t_c < -0.05; PS: "
+              "per-replicate minimum < -0.05 in >= 4 of 5 replicates")
 def c27(s):
-    s.sweep("s13", "AC")
-    raise NotRun("C_vv(r) curves are not in the summaries (only the correlation lengths); S13 Fig "
-                 "draws them from results/s13/fields.nc, which the claim checks do not read yet")
+    g = s.sweep("s13", "AC")
+    parts = []
+    for m in ("C", "PS", "M"):
+        cell = mode_sel(g, m)
+        c = np.stack([reps_all(var(cell, f"cvv_opposite_{j:02d}")) for j in range(OPPOSITE_BINS)], axis=1)
+        rows = np.isfinite(c).any(axis=1)
+        if not rows.any():
+            parts.append(Part(f"{m}: min C_vv < -0.05", None, why="(no finite C_vv in the range)"))
+            continue
+        mean = np.nanmean(c[rows], axis=0)
+        mn = float(np.nanmin(mean))
+        parts.append(Part(f"{m}: min C_vv < -0.05", bool(mn < -0.05), f"{fmt(mn)} (replicate mean over {int(rows.sum())})"))
+        if m == "PS":
+            per = np.nanmin(c[rows], axis=1)
+            k, n, need = _share(per < -0.05)
+            parts.append(Part("PS: per replicate", bool(k >= need), f"{k} of {n} (need {need}); minima "
+                              + ", ".join(fmt(x, 2) for x in per)))
+    return Outcome(parts, n=str(g.sizes.get("replicate", 0)),
+                   note="C_vv bins with fewer than 20 pairs are dropped; R = the run's wound radius; " + censor_note(g))

@@ -20,8 +20,8 @@ from .closure import (area_ratio, closure_timescale, closure_times, edge_speed_f
 from .geometry import (cell_wound_curvature, edge_velocity_curvature, energies, loop_curvature,
                        shape_index, tissue_energy, wound_shape)
 from .kinematics import (cell_centroids, cell_velocities, circular_variance, correlation_length,
-                         guidance, guidance_all, theta_distribution, theta_samples,
-                         velocity_correlation, velocity_kymograph)
+                         guidance, guidance_all, near_edge_speeds, radial_band_width, speed_profile,
+                         theta_distribution, theta_samples, velocity_correlation, velocity_kymograph)
 from .summary import stack_runs, summarize
 from .topology import leading_edge_count, leading_edge_loss, t1_log, t1_rates
 from .traction_obs import (direct_traction_field, effective_friction, mean_strain_energy,
@@ -36,6 +36,7 @@ __all__ = [
     "effective_friction", "traction_kymograph", "direct_traction_field", "traction_comparison",
     "cell_centroids", "cell_velocities", "velocity_kymograph", "theta_samples", "theta_distribution",
     "guidance", "guidance_all", "circular_variance", "velocity_correlation", "correlation_length",
+    "speed_profile", "radial_band_width", "near_edge_speeds",
     "t1_log", "t1_rates", "leading_edge_count", "leading_edge_loss",
     "loop_curvature", "edge_velocity_curvature", "cell_wound_curvature", "wound_shape",
     "shape_index", "tissue_energy", "energies",

@@ -20,7 +20,8 @@ from ._frames import da, frames, time_window
 __all__ = ["cell_centroids", "cell_velocities", "velocity_kymograph", "signed_angle",
            "theta_samples", "theta_distribution", "theta_bin_index", "guidance",
            "guidance_all", "guidance_from_arrays", "circular_variance", "velocity_correlation",
-           "velocity_correlation_arrays", "correlation_length", "radial_components"]
+           "velocity_correlation_arrays", "correlation_length", "radial_components",
+           "speed_profile", "radial_band_width", "near_edge_speeds"]
 
 
 def cell_centroids(traj) -> xr.Dataset:
@@ -216,6 +217,79 @@ def guidance_all(traj, delta: int = 1) -> xr.DataArray:
     variant; spec 3.14)."""
     th = theta_samples(traj, cells="all", delta=delta)["theta"].values
     return _guidance(th, "guidance G, all cells off the outer boundary")
+
+
+def _boundary_samples(f, delta: int = 1):
+    """Per (frame, cell): distance from the wound boundary (um), |v_r| and |v_theta| (um/hr)
+    about the kymograph centre (``auto``), each (T, C)."""
+    _, _, cx, cy = f.cells
+    vx, vy = f.velocity(delta)
+    wx, wy = f.centre("auto")
+    _, vr, vt = radial_components(cx, cy, vx, vy, wx[:, None], wy[:, None])
+    return f.centroid_wound_distance, np.abs(vr), np.abs(vt)
+
+
+def speed_profile(traj, lo: float, hi: float, bin_width: float = 5.0, d_max: float = 50.0,
+                  delta: int = 1) -> xr.Dataset:
+    """Bin-mean |v_r| and |v_theta| (um/hr) of cell centroids against their distance d (um) from
+    the wound boundary, pooled over the cell-frame samples with t in [lo, hi] (min); bins
+    [k bw, (k+1) bw) up to ``d_max``, coordinate = bin centre; ``n`` counts samples (C13)."""
+    f = frames(traj)
+    d, ar, at = _boundary_samples(f, delta)
+    m = time_window(f.time, lo, hi)
+    nb = max(1, int(math.ceil(d_max / bin_width)))
+    dd, rr, tt = d[m].ravel(), ar[m].ravel(), at[m].ravel()
+    cnt, (mr, mt) = _binned_means(np.zeros(dd.size, np.int64), dd, [rr, tt], 1, bin_width, nb)
+    c = {"d": (np.arange(nb) + 0.5) * bin_width}
+    out = xr.Dataset(dict(
+        abs_v_r=da(mr[0], ("d",), c, "um hr-1", "bin-mean |v_r|", figure="Fig 1D, C13"),
+        abs_v_theta=da(mt[0], ("d",), c, "um hr-1", "bin-mean |v_theta|", figure="Fig 1E, C13"),
+        n=da(cnt[0], ("d",), c, "1", "cell-frame samples per bin")))
+    out["d"].attrs.update(units="um", long_name="distance from the wound boundary")
+    out.attrs.update(window_min=f"[{lo:g}, {hi:g}]", bin_width=bin_width)
+    return out
+
+
+def radial_band_width(traj, bin_width: float = 5.0, d_max: float = 50.0, delta: int = 1) -> xr.DataArray:
+    """Width w(t) (um) of the band of high radial speed (Fig 1D, C14): per frame, the centre of
+    the first distance bin (from the wound boundary) whose bin-mean |v_r| drops below half that
+    of the first occupied bin; ``d_max`` if none does within it; NaN where no bin is occupied or
+    the first occupied one has zero speed. The first occupied bin, because wound-edge centroids
+    sit about half a cell (5-6 um) from the boundary, so [0, 5) um is usually empty (docs/claims.md)."""
+    f = frames(traj)
+    d, ar, _ = _boundary_samples(f, delta)
+    T = f.n_frames
+    nb = max(1, int(math.ceil(d_max / bin_width)))
+    tidx = np.broadcast_to(np.arange(T)[:, None], d.shape).ravel()
+    cnt, (mr,) = _binned_means(tidx, d.ravel(), [ar.ravel()], T, bin_width, nb)
+    centres = (np.arange(nb) + 0.5) * bin_width
+    w = np.full(T, np.nan)
+    for t in range(T):
+        occ = np.nonzero(cnt[t] > 0)[0]
+        if occ.size == 0 or not mr[t, occ[0]] > 0:
+            continue
+        k = occ[0]
+        below = np.nonzero(mr[t, k + 1:] < 0.5 * mr[t, k])[0]
+        w[t] = centres[k + 1 + below[0]] if below.size else float(d_max)
+    return da(w, ("time",), {"time": f.time}, "um", "band width of high |v_r| (half the first-bin value)",
+              figure="Fig 1D, C14")
+
+
+def near_edge_speeds(traj, lo: float, hi: float, d_near: float = 10.0, delta: int = 1) -> xr.Dataset:
+    """Mean |v_theta| and |v_r| (um/hr) over the cell-frame samples within ``d_near`` um of the
+    wound boundary with t in [lo, hi] (min), and their ratio (Fig 1E, C15)."""
+    f = frames(traj)
+    d, ar, at = _boundary_samples(f, delta)
+    m = time_window(f.time, lo, hi)[:, None] & np.isfinite(d) & (d >= 0) & (d < d_near) \
+        & np.isfinite(ar) & np.isfinite(at)
+    vt = float(at[m].mean()) if m.any() else np.nan
+    vr = float(ar[m].mean()) if m.any() else np.nan
+    ratio = vt / vr if m.any() and vr > 0 else np.nan
+    return xr.Dataset(dict(
+        abs_v_theta=da(vt, (), units="um hr-1", long_name=f"mean |v_theta|, d < {d_near:g} um", figure="C15"),
+        abs_v_r=da(vr, (), units="um hr-1", long_name=f"mean |v_r|, d < {d_near:g} um", figure="C15"),
+        ratio=da(ratio, (), units="1", long_name="mean |v_theta| / mean |v_r|", figure="C15"),
+        n=da(int(m.sum()), (), units="1", long_name="cell-frame samples")))
 
 
 def velocity_correlation_arrays(x, y, vx, vy, bin_width: float = 2.0, n_bins: int = 50):

@@ -262,6 +262,12 @@ def summarize(trajectory, law: str = "paper", h_g: float | None = None, traction
         for name in CLAIM_REDUCTIONS:
             out[name] = xr.DataArray(np.nan, attrs=dict(missing=f"{type(e).__name__}: {e}"))
 
+    try:
+        _pattern_reductions(f, out, None if f.has_geometry else NO_GEOMETRY)
+    except Exception as e:  # noqa: BLE001 - as above
+        for name in PATTERN_REDUCTIONS:
+            out[name] = xr.DataArray(np.nan, attrs=dict(missing=f"{type(e).__name__}: {e}"))
+
     ds = xr.Dataset(out, coords=params_coords(f))
     ds.attrs.update(params=json.dumps(f.params, sort_keys=True), seed=int(f.seed),
                     woundheal_version=str(f.ds.attrs.get("woundheal_version", "")),
@@ -348,6 +354,62 @@ def _claim_reductions(f, out: dict, ser, gm):
             "Fig 2F, C58-C60", miss=gm)
     put("kappa_q25", q[0], "um-1", "25th percentile of the wound-vertex curvature samples", "C59", miss=gm)
     put("kappa_q75", q[1], "um-1", "75th percentile of the wound-vertex curvature samples", "C59", miss=gm)
+
+
+#: C13 distance bins (5 um, d in [0, 50] um) and C27 separation bins (2 um over [2R, 2R + 40] um)
+N_PROFILE_BINS = 10
+N_OPPOSITE_BINS = 20
+PATTERN_REDUCTIONS = (tuple(f"speed_profile_{q}_{i:02d}" for q in ("vr", "vt", "n") for i in range(N_PROFILE_BINS))
+                      + ("band_width_early", "band_width_late", "near_vtheta_early", "near_vtheta_late",
+                         "near_ratio_early", "near_ratio_late", "cvv_opposite_min")
+                      + tuple(f"cvv_opposite_{j:02d}" for j in range(N_OPPOSITE_BINS)))
+
+
+def _pattern_reductions(f, out: dict, gm):
+    """Per-run reductions of the velocity kymographs and C_vv for C13-C15 and C27, added to
+    ``out`` (spec 2.2): the early speed profile against distance from the wound boundary, the
+    band width and near-edge speeds in the early [0.05, 0.3] and late [0.6, 0.9] t_c windows,
+    and C_vv(r) at 0.3 t_c over r in [2R, 2R + 40] um. Censored runs use t_end for t_c."""
+    def put(name, value, units, long_name, figure, miss=None, **attrs):
+        a = dict(units=units, long_name=long_name, figure=figure, **attrs)
+        if miss:
+            a["missing"] = miss
+        out[name] = xr.DataArray(value, attrs=a)
+
+    win = f.closure["window"]
+    prof = kinematics.speed_profile(f, 0.0, 0.15 * win) if not gm else None
+    for i in range(N_PROFILE_BINS):
+        d = (i + 0.5) * 5.0
+        for q, var, u, ln in (("vr", "abs_v_r", "um hr-1", "bin-mean |v_r|"),
+                              ("vt", "abs_v_theta", "um hr-1", "bin-mean |v_theta|"),
+                              ("n", "n", "1", "cell-frame samples")):
+            v = float(prof[var].values[i]) if prof is not None else np.nan
+            put(f"speed_profile_{q}_{i:02d}", v, u, f"{ln}, t <= 0.15 t_c, d in [{d - 2.5:g}, {d + 2.5:g}) um "
+                "from the wound boundary", "Fig 1D-E, C13", miss=gm, d_um=d)
+    early, late = (0.05 * win, 0.3 * win), (0.6 * win, 0.9 * win)
+    w = kinematics.radial_band_width(f) if not gm else None
+    for tag, (lo, hi) in (("early", early), ("late", late)):
+        wv = nanmean(w.values[time_window(f.time, lo, hi)]) if w is not None else np.nan
+        put(f"band_width_{tag}", wv, "um", f"mean band width of high |v_r| over [{lo / win:g}, {hi / win:g}] t_c",
+            "Fig 1D, C14", miss=gm)
+        ne = kinematics.near_edge_speeds(f, lo, hi) if not gm else None
+        put(f"near_vtheta_{tag}", float(ne["abs_v_theta"]) if ne is not None else np.nan, "um hr-1",
+            f"mean |v_theta| within 10 um of the wound over [{lo / win:g}, {hi / win:g}] t_c", "Fig 1E, C15", miss=gm)
+        put(f"near_ratio_{tag}", float(ne["ratio"]) if ne is not None else np.nan, "1",
+            f"mean |v_theta| / mean |v_r| within 10 um over [{lo / win:g}, {hi / win:g}] t_c", "Fig 1E, C15", miss=gm)
+    R = float(f.param("R", 15.0))
+    vals = np.full(N_OPPOSITE_BINS, np.nan)
+    if not gm:
+        cvv = kinematics.velocity_correlation(f, targets=(0.3,), r_max=2 * R + 40.0).isel(t_over_tc=0)
+        r = cvv["r"].values
+        c = np.where(cvv["n_pairs"].values >= 20, cvv.values, np.nan)
+        sel = (r >= 2 * R) & (r <= 2 * R + 40.0)
+        vals[:min(N_OPPOSITE_BINS, int(sel.sum()))] = c[sel][:N_OPPOSITE_BINS]
+    for j in range(N_OPPOSITE_BINS):
+        put(f"cvv_opposite_{j:02d}", float(vals[j]), "1", f"C_vv at 0.3 t_c, r bin {j} of [2R, 2R + 40] um "
+            "(2-um bins)", "S13 Fig, C27", miss=gm, r_um=2 * R + 2.0 * j + 1.0)
+    put("cvv_opposite_min", float(np.nanmin(vals)) if np.isfinite(vals).any() else np.nan, "1",
+        "minimum of C_vv(r) over r in [2R, 2R + 40] um at 0.3 t_c", "S13 Fig, C27", miss=gm)
 
 
 def stack_runs(summaries, dims=("k_p",)) -> xr.Dataset:
