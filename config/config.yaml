@@ -111,6 +111,10 @@ figures:
         replicates: 10
       G_inset:    # PS coverage(t) over the whole k_p range
         grid: {k_p: KP}
+      G__fp_cal:  # sensitivity variant of G (docs/claims.md): f_p = 7.75 uN, the C03-calibrated
+        grid: {k_p: [0.0, 4.0, 1000.0]}   # protrusion force (params.F_P_CALIBRATED); the claims
+        replicates: 10                    # on G are re-evaluated with it, rows labelled fp_cal
+        held: {f_p: 7.75}
       CF:         # snapshots, velocity and traction kymographs at k_p = 4 (C13-C16)
         grid: {}
         scene: {output_geometry: true, output_substrate: true, substrate_every: 1}
