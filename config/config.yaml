@@ -114,9 +114,10 @@ figures:
       G__fp_cal:  # sensitivity variant of G (docs/claims.md): f_p = 7.75 uN, the C03-calibrated
         grid: {k_p: [0.0, 4.0, 1000.0]}   # protrusion force (params.F_P_CALIBRATED); the claims
         replicates: 10                    # on G are re-evaluated with it, rows labelled fp_cal
-        held: {f_p: 7.75}
-      CF:         # snapshots, velocity and traction kymographs at k_p = 4 (C13-C16)
-        grid: {}
+        held: {f_p: 7.75}                 # = params.F_P_CALIBRATED
+      CF:         # snapshots, velocity and traction kymographs at k_p = 4 (C13-C16); the
+        grid: {}  # runs of G at k_p = 4, all 10 (C14/C15 pair them: Wilcoxon needs 10)
+        replicates: 10
         scene: {output_geometry: true, output_substrate: true, substrate_every: 1}
   fig2:
     title: "Fig 2: wound size and shape"

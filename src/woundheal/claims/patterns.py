@@ -32,7 +32,7 @@ def c13(s):
     parts = []
     for q, label in (("vr", "|v_r|"), ("vt", "|v_theta|")):
         m, n = _profile(g, q)
-        occ = np.nonzero(np.isfinite(m))[0]
+        occ = np.nonzero(np.isfinite(m) & (n >= 0.05 * np.max(n)))[0]
         if occ.size < 3:
             parts.append(Part(f"{label} falls with d", None, why="(fewer than 3 occupied distance bins)"))
             continue
@@ -44,9 +44,9 @@ def c13(s):
         parts.append(Part(f"max of {label} in the first occupied bin", bool(k == occ[0]),
                           f"max in [{5 * k}, {5 * k + 5}) um, first occupied [{5 * occ[0]}, {5 * occ[0] + 5}) um"))
     return Outcome(parts, n=str(g.sizes.get("replicate", 0)),
-                   note="first occupied bin instead of [0, 5) um: wound-edge centroids lie about half a cell from "
-                        "the boundary, so [0, 5) um is usually empty (docs/claims.md); "
-                        + (censor_note(g) + ", windows of censored runs use t_end" if censor_note(g) else ""))
+                   note=_join("first occupied bin (>= 5 % of the fullest bin's samples) instead of [0, 5) um: "
+                              "wound-edge centroids lie about half a cell from the boundary, so [0, 5) um is usually "
+                              "empty (docs/claims.md)", _censored_windows(g)))
 
 
 def _paired_lower(name, early, late, what):
@@ -73,8 +73,8 @@ def c14(s):
     part = _paired_lower("w late < early", reps_all(var(g, "band_width_early")), reps_all(var(g, "band_width_late")),
                          "mean w (um)")
     return Outcome([part], n=str(g.sizes.get("replicate", 0)),
-                   note="w(t) = first 5-um bin whose |v_r| drops below half the first occupied bin's (d_max = 50 um "
-                        "when none does); " + censor_note(g))
+                   note=_join("w(t) = first 5-um bin whose |v_r| drops below half the first occupied bin's (d_max = "
+                              "50 um when none does)", _censored_windows(g)))
 
 
 @check("C15", "mean |v_theta| (d < 10 um) and |v_theta|/|v_r| lower in [0.6, 0.9] t_c than in [0.05, 0.3] t_c, "
@@ -85,7 +85,17 @@ def c15(s):
                            reps_all(var(g, "near_vtheta_late")), "mean |v_theta| (um/hr)"),
              _paired_lower("|v_theta|/|v_r| late < early", reps_all(var(g, "near_ratio_early")),
                            reps_all(var(g, "near_ratio_late")), "ratio")]
-    return Outcome(parts, n=str(g.sizes.get("replicate", 0)), note=censor_note(g))
+    return Outcome(parts, n=str(g.sizes.get("replicate", 0)), note=_censored_windows(g))
+
+
+def _join(*notes):
+    return "; ".join(n for n in notes if n)
+
+
+def _censored_windows(g):
+    """The censoring note, saying that the t_c windows of censored runs are fractions of t_end."""
+    c = censor_note(g)
+    return f"{c}; windows of censored runs are fractions of t_end" if "censored" in c else c
 
 
 def reps_all(da):
@@ -268,7 +278,12 @@ def c27(s):
     parts = []
     for m in ("C", "PS", "M"):
         cell = mode_sel(g, m)
-        c = np.stack([reps_all(var(cell, f"cvv_opposite_{j:02d}")) for j in range(OPPOSITE_BINS)], axis=1)
+        names = [f"cvv_opposite_{j:02d}" for j in range(OPPOSITE_BINS)]
+        if any(nm not in cell for nm in names):
+            parts.append(Part(f"{m}: min C_vv < -0.05", None, why="(C_vv bins not in this summary: summarised "
+                              "before the reduction existed)"))
+            continue
+        c = np.stack([reps_all(cell[nm]) for nm in names], axis=1)
         rows = np.isfinite(c).any(axis=1)
         if not rows.any():
             parts.append(Part(f"{m}: min C_vv < -0.05", None, why="(no finite C_vv in the range)"))

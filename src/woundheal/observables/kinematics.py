@@ -250,12 +250,14 @@ def speed_profile(traj, lo: float, hi: float, bin_width: float = 5.0, d_max: flo
     return out
 
 
-def radial_band_width(traj, bin_width: float = 5.0, d_max: float = 50.0, delta: int = 1) -> xr.DataArray:
+def radial_band_width(traj, bin_width: float = 5.0, d_max: float = 50.0, min_count: int = 3,
+                      delta: int = 1) -> xr.DataArray:
     """Width w(t) (um) of the band of high radial speed (Fig 1D, C14): per frame, the centre of
     the first distance bin (from the wound boundary) whose bin-mean |v_r| drops below half that
-    of the first occupied bin; ``d_max`` if none does within it; NaN where no bin is occupied or
-    the first occupied one has zero speed. The first occupied bin, because wound-edge centroids
-    sit about half a cell (5-6 um) from the boundary, so [0, 5) um is usually empty (docs/claims.md)."""
+    of the first occupied bin (>= ``min_count`` cells); ``d_max`` if none does within it; NaN
+    where no bin is occupied or the first occupied one has zero speed. The first occupied bin,
+    because wound-edge centroids sit about half a cell (5-6 um) from the boundary, so [0, 5) um
+    is usually empty or holds one or two cells (docs/claims.md)."""
     f = frames(traj)
     d, ar, _ = _boundary_samples(f, delta)
     T = f.n_frames
@@ -265,7 +267,7 @@ def radial_band_width(traj, bin_width: float = 5.0, d_max: float = 50.0, delta: 
     centres = (np.arange(nb) + 0.5) * bin_width
     w = np.full(T, np.nan)
     for t in range(T):
-        occ = np.nonzero(cnt[t] > 0)[0]
+        occ = np.nonzero(cnt[t] >= min_count)[0]
         if occ.size == 0 or not mr[t, occ[0]] > 0:
             continue
         k = occ[0]
