@@ -175,8 +175,9 @@ figures:
       BC:         # catch-bond (B) and constant (C) adhesions, 6 per point, SD (stated)
         grid: {adhesion: [catch, constant], E_s: ES4, mode: MODES3}
         replicates: 6
-      D:          # duty ratio k_on/(k_on + k_off) at k_on = 500
+      D:          # duty ratio k_on/(k_on + k_off) at k_on = 500; C11 reads the traction magnitude
         grid: {k_off: KOFF, mode: MODES3}
+        scene: {output_substrate: true}
   s5:
     title: "S5 Fig: morphology of an elongated wound (AR = 4)"
     sweeps:
