@@ -166,3 +166,21 @@ def test_build_report_reads_what_exists(tmp_path):
     assert by["C01"].verdict == PASS
     assert by["C28"].verdict == NOT_RUN and "fig3 not built" in by["C28"].note
     assert (res / "report" / "claims.csv").exists() and (res / "report" / "index.html").exists()
+
+
+def test_levels_whose_runs_all_failed_are_dropped_and_named():
+    """A v0 level where the model failed in every run (failed = 1, NaN closure time) leaves the
+    trend to the other levels and is named in the note, instead of stopping the claim."""
+    d = paper_world()
+    a = make_sweep("s8", "AB", {"v0": [0.0, 5.0, 10.0, 30.0], "k_p": [0.0, 4.0, 1000.0]}, seed=20)
+    c = make_sweep("s8", "CD", {"p0": [3.0, 3.6], "v0": [0.0, 5.0, 10.0, 30.0]}, seed=21)
+    for g in (a, c):
+        dead = g["v0"] == 30.0
+        g["failed"] = g["failed"].where(~dead, 1)
+        for name in ("closure_time", "closure_time_capped"):
+            g[name] = g[name].where(~dead)
+    d["s8"] = {"AB": a, "CD": c}
+    r = claims.evaluate_one("C74", d)
+    assert r.verdict in (PASS, FAIL) and "v0 = 30 dropped" in r.note
+    r75 = claims.evaluate_one("C75", d)
+    assert r75.verdict != NOT_RUN and "v0 = 30.0 (not scored)" in r75.statistic

@@ -89,11 +89,28 @@ def tc(ds) -> tuple[np.ndarray, int, int]:
     return v[np.isfinite(v)], cens, failed
 
 
+def all_failed(ds) -> bool:
+    """True when every replicate of the cell(s) is a failed run (a model error, ``failed`` = 1)."""
+    if "failed" not in ds:
+        return False
+    f = np.asarray(ds["failed"].values, dtype=float).ravel()
+    return bool(f.size and np.all(f == 1))
+
+
+def failed_levels(ds, dim: str) -> list:
+    """The values of ``dim`` whose runs all failed (dropped from trends, named in the note)."""
+    return [x for x in dim_values(ds, dim) if all_failed(sel(ds, **{dim: x}))]
+
+
 def pairs(ds, dim: str, name: str, transform=None):
-    """(x, y) replicate-level samples pooled over ``dim`` (every other dim already selected)."""
+    """(x, y) replicate-level samples pooled over ``dim`` (every other dim already selected).
+    Levels whose runs all failed are skipped (see :func:`failed_levels`)."""
     xs, ys = [], []
     for x in dim_values(ds, dim):
-        y = reps(var(sel(ds, **{dim: x}), name))
+        cell = sel(ds, **{dim: x})
+        if all_failed(cell):
+            continue
+        y = reps(var(cell, name))
         if transform is not None:
             y = transform(y)
         xs += [float(x)] * len(y)
@@ -208,7 +225,13 @@ def argmin_parts(ds, over: str, label: str, key: str, required=True) -> tuple[li
     """"argmin intermediate" at each value of ``over`` (one Part per column)."""
     parts, oks = [], []
     for v in dim_values(ds, over):
-        r = argmin_intermediate(sel(ds, **{over: v}), key=(key, over, v))
+        col = sel(ds, **{over: v})
+        dead = [k for k in dim_values(col, "k_p") if all_failed(sel(col, k_p=k))] if "k_p" in col.dims else []
+        if all_failed(col) or dead:
+            parts.append(Part(f"{label} = {v}", None, f"every run failed at k_p = {', '.join(map(str, dead))}",
+                              required=False, why="(model errors: column not scored)"))
+            continue
+        r = argmin_intermediate(col, key=(key, over, v))
         parts.append(Part(f"{label} = {v}", r["ok"], r["text"], p=r["p"], required=required))
         oks.append(r["ok"])
     return parts, oks

@@ -6,7 +6,7 @@ from scipy import stats
 
 from ._core import NotRun, Outcome, Part, check, fmt
 from ._data import (ALPHA, TC, argmin_parts, censor_note, constant, dim_values, frac_needed, mode_sel, mw_less,
-                    mw_part, need_levels, pairs, reps, rng, sel, spearman, tc, trend_part, var)
+                    mw_part, need_levels, pairs, reps, rng, sel, spearman, tc, trend_part, var, failed_levels)
 
 #: centres of the 24 theta bins of ``theta_density`` (deg), in storage order
 THETA_CENTRES = np.sort(np.where(np.arange(24) * 15.0 > 180.0, np.arange(24) * 15.0 - 360.0, np.arange(24) * 15.0))
@@ -193,7 +193,11 @@ def c74(s):
     parts += [trend_part(f"A k_p = {fmt(k)}", *pairs(sel(a, k_p=k), "v0", TC), -1) for k in dim_values(a, "k_p")]
     c = s.sweep("s8", "CD")
     parts += [trend_part(f"C p0 = {fmt(p)}", *pairs(sel(c, p0=p), "v0", TC), -1) for p in dim_values(c, "p0")]
-    return Outcome(parts, note=censor_note(a))
+    dropped = sorted({fmt(v) for k in dim_values(a, "k_p") for v in failed_levels(sel(a, k_p=k), "v0")}
+                     | {fmt(v) for p in dim_values(c, "p0") for v in failed_levels(sel(c, p0=p), "v0")})
+    note = "; ".join(x for x in (censor_note(a), f"v0 = {', '.join(dropped)} dropped where every run failed "
+                                 "(interior cells squeezed to zero area, docs/accuracy.md)" if dropped else "") if x)
+    return Outcome(parts, note=note)
 
 
 @check("C75", "\"argmin intermediate\" at each v0")
