@@ -7,40 +7,41 @@
 # Decided from the CI-scale run of the model at the time of writing (simulator of the working tree
 # after commit bec5fd7, literal paper parameters): no wound closes within 120 min in any mode
 # (the default crawling wound closes at ~223 min, k_p = 4 and 1000 not within 6 hr), so every
-# closure-time claim compares runs censored at t_max and FAILs; a paper-scale run was not
-# available to decide them. Numbers below are the measured ones.
+# closure-time claim compares runs censored at t_max and FAILs. Each reason ends with the verdict
+# of the session-4 paper-scale run (docs/claims.md, "Paper-scale verdicts"); five differ from the CI
+# grid (C04, C46, C47, C57, C59) and the table there says why. Numbers are the measured ones.
 
-C01: {verdict: FAIL, reason: "model does not reproduce it: all 15 runs censored at 120 min (mixed not faster; MW p = 1)"}
-C02: {verdict: FAIL, reason: "model does not reproduce it: median t_c(k_p = 4) >= 120 min (5 of 5 censored), outside [45, 120]"}
-C03: {verdict: FAIL, reason: "model does not reproduce it with the paper's f_p = 2 uN: an isolated crawling cell moves at about 3.1 um/hr (seeds of rule calibration), outside [10, 20]; f_p = 7.75 uN would give 14.6 um/hr (docs/model.md, Calibration)"}
-C04: {verdict: PASS, reason: "coverage 0 at k_p = 0, 1 at k_p = 1000, Spearman rho(k_p, coverage) ~0.96 at 5-40 min, monotone at k_p = 4 (the CI grid has only k_p = 0, 4, 1000; at paper scale, 8 k_p values x 5 replicates, it FAILs: the replicate-mean coverage dips by 0.06 between k_p = 0.5 and 1, above the 0.05 allowed; session 3)"}
-C16: {verdict: FAIL, reason: "model does not reproduce it: edge T_r stays outward at k_p = 4 (early +50 Pa, late +233 Pa in [0.6, 0.95] t_end)"}
-C17: {verdict: PASS, reason: "crawling edge T_r > 0 in 99 % of frames; band 10-30 um mean -13 Pa (3 of 5 replicates < 0: fragile)"}
-C18: {verdict: FAIL, reason: "model does not reproduce it: PS edge T_r points outward in 99 % of frames (its magnitude does grow as A falls: rho < 0 in 5 of 5)"}
-C28: {verdict: FAIL, reason: "PS never closes within 120 min at E_s = 4 or 16: t_c constant, no stiffness trend"}
-C29: {verdict: FAIL, reason: "r_C undefined (all censored, counted as 0) and r_PS undefined, so |r_C| < r_PS fails"}
-C31: {verdict: FAIL, reason: "all censored: equal means, argmin at k_p = 0, no intermediate optimum"}
-C34: {verdict: FAIL, reason: "t_c constant (all censored): no t_c-<SE> relation"}
-C35: {verdict: NOT RUN, reason: "mu_eff undefined for PS: the PS edge never moves faster than 1 um/hr (mu_eff_n_frames = 0)"}
-C36: {verdict: NOT RUN, reason: "as C35: mu_eff(PS) undefined"}
-C44: {verdict: FAIL, reason: "all censored at 120 min under both adhesion models at E_s = 4 kPa: M not faster"}
-C46: {verdict: FAIL, reason: "R = 10 and 15 um both censored at 120 min: t_c constant, no radius trend"}
-C47: {verdict: FAIL, reason: "all censored: k_p* = 0 at both radii"}
-C51: {verdict: FAIL, reason: "AR = 1 and 2 both censored at 120 min: no aspect-ratio trend"}
-C52: {verdict: FAIL, reason: "all censored: no intermediate optimum at AR = 1 or 2"}
-C56: {verdict: FAIL, reason: "concave shape eps = 0.2: all modes censored at 120 min, M not faster"}
-C57: {verdict: NOT RUN, reason: "every CS and M run censored: the non-inferiority comparison is vacuous"}
-C58: {verdict: PASS, reason: "PS edge speed rises with curvature: pooled slope a = 6.2 um^2/hr, bootstrap p = 0.001 (speeds < 1 um/hr)"}
-C59: {verdict: FAIL, reason: "crawling v_n depends on curvature: a = -1.5 um^2/hr, p = 0.002, |a| IQR(kappa) 0.71 > 0.2 mean v_n = 0.65 um/hr"}
-C64: {verdict: FAIL, reason: "PS theta density peaks at 180 deg with other maxima at 0 and 90 deg; 29 % of samples with |theta| > 3 pi/4"}
-C65: {verdict: FAIL, reason: "circular variance of theta lower for crawling (0.76) than PS (0.94)"}
-C66: {verdict: FAIL, reason: "guidance falls with k_p (rho -0.89 and -0.95 at p0 = 3.6, 4.2)"}
-C67: {verdict: FAIL, reason: "guidance does not fall with p0 between 3.6 and 4.2 (rho >= 0 at every k_p)"}
-C68: {verdict: FAIL, reason: "T1 rate not increasing with p0 between 3.6 and 4.2 (|rho| < 0.3, p > 0.4)"}
-C69: {verdict: FAIL, reason: "T1 rate highest at k_p = 1000 (88 and 30 /hr against 5-7 /hr)"}
-C70: {verdict: FAIL, reason: "argmax T1 at k_p = 1000, argmin t_c at k_p = 0 (all censored)"}
-C71: {verdict: FAIL, reason: "all censored: no intermediate optimum at p0 = 3.6 or 4.2, no p0 trend"}
-C77: {verdict: PASS, reason: "tissue energy higher with T1 off in 5 of 5 paired seeds (Wilcoxon p = 0.031)"}
-C79: {verdict: FAIL, reason: "T1 on and off both censored at 120 min: no slow-down shown"}
-C81: {verdict: FAIL, reason: "t_c constant over every pooled run (all censored): no <SE>-t_c relation"}
-C82: {verdict: FAIL, reason: "0 of 9 meta-check cells pass (all censored)"}
+C01: {verdict: FAIL, reason: "model does not reproduce it: all 15 runs censored at 120 min (mixed not faster; MW p = 1) [paper scale, session 4: FAIL (same); t_c(M) < t_c(C): median M = 360 vs C = 230, p = 1, n = 10/10 [FAIL]; t_c(M) < t_c(PS): median M = 360 vs PS = 360, p = 1, n = 10/10 [FAIL]]"}
+C02: {verdict: FAIL, reason: "model does not reproduce it: median t_c(k_p = 4) >= 120 min (5 of 5 censored), outside [45, 120] [paper scale, session 4: FAIL (same); median t_c: 360 min (10 of 10 censored at t_max = 360) [FAIL]; open at 42 min: 1 of replicates [ok]; median t_c >= 55 min (not scored): 360 [ok]]"}
+C03: {verdict: FAIL, reason: "model does not reproduce it with the paper's f_p = 2 uN: an isolated crawling cell moves at about 3.1 um/hr (seeds of rule calibration), outside [10, 20]; f_p = 7.75 uN would give 14.6 um/hr (docs/model.md, Calibration) [paper scale, session 4: FAIL (same); speed in [10, 20] um/hr: mean 3.08 um/hr over 3 seeds (range 2.93-3.16) at f_p = 2 uN [FAIL]]"}
+C04: {verdict: PASS, reason: "coverage 0 at k_p = 0, 1 at k_p = 1000, Spearman rho(k_p, coverage) ~0.96 at 5-40 min, monotone at k_p = 4 (the CI grid has only k_p = 0, 4, 1000; at paper scale, 8 k_p values x 5 replicates, it FAILs: the replicate-mean coverage dips by 0.06 between k_p = 0.5 and 1, above the 0.05 allowed; session 3) [paper scale, session 4: FAIL (DIFFERENT); k_p = 0: coverage = 0: max = 0 [ok]; k_p = 1000: coverage >= 0.95: min over t >= 0.6 min = 1 [ok]; rho at 5 min: rho = 0.95, p = 9.69e-21, n = 40 [ok]; rho a...]"}
+C16: {verdict: FAIL, reason: "model does not reproduce it: edge T_r stays outward at k_p = 4 (early +50 Pa, late +233 Pa in [0.6, 0.95] t_end) [paper scale, session 4: FAIL (same); early T_r > 0: 10 of 10 (need 8); mean 136 Pa [ok]; late T_r < 0: 0 of 10 (need 8); mean 286 Pa [FAIL]; sign change at coverage 0.3-0.95 (not scored): (edge ...]"}
+C17: {verdict: PASS, reason: "crawling edge T_r > 0 in 99 % of frames; band 10-30 um mean -13 Pa (3 of 5 replicates < 0: fragile) [paper scale, session 4: PASS (same); edge T_r > 0 in >= 90 % of frames: mean fraction 0.995 (min 0.987) [ok]; band T_r < 0: mean -22.4 Pa (4 of 5 < 0) [ok]]"}
+C18: {verdict: FAIL, reason: "model does not reproduce it: PS edge T_r points outward in 99 % of frames (its magnitude does grow as A falls: rho < 0 in 5 of 5) [paper scale, session 4: FAIL (same); edge T_r < 0 in >= 90 % of frames: mean fraction 0.00266 (min 0.00166) [FAIL]; rho(A, |T_r|) < 0: 4 of 5 replicates significant (need 4); rho = 0.379, -0.291...]"}
+C28: {verdict: FAIL, reason: "PS never closes within 120 min at E_s = 4 or 16: t_c constant, no stiffness trend [paper scale, session 4: FAIL (same); r(t_c, E_s) > 0: r = nan, p = nan (t_c constant: no trend) [FAIL]; log E_s (not scored): r = nan, p = nan [n/a]]"}
+C29: {verdict: FAIL, reason: "r_C undefined (all censored, counted as 0) and r_PS undefined, so |r_C| < r_PS fails [paper scale, session 4: FAIL (same); r_C not significant: r_C = 0.0757, p = 0.719 [ok]; |r_C| < r_PS: |r_C| = 0.0757, r_PS = nan [FAIL]]"}
+C31: {verdict: FAIL, reason: "all censored: equal means, argmin at k_p = 0, no intermediate optimum [paper scale, session 4: FAIL (same); E_s = 0.1: k_p* = 0 (mean t_c 243 min; t(0) = 243, t(1000) = 360), MW p = nan/nan, P_boot(intermediate) = 0 [FAIL]; E_s = 0.5: k_p* = 0 (mean t_c 239 min; t(...]"}
+C34: {verdict: FAIL, reason: "t_c constant (all censored): no t_c-<SE> relation [paper scale, session 4: FAIL (same); all cells: rho = 0.117, p = 0.473, n = 40 [FAIL]; E_s = 0.1: rho = 0.577 [FAIL]; E_s = 0.5: rho = 0.577 [FAIL]; E_s = 1.0: rho = 0.577 [FAIL]; E_s = 4.0: rho...]"}
+C35: {verdict: NOT RUN, reason: "mu_eff undefined for PS: the PS edge never moves faster than 1 um/hr (mu_eff_n_frames = 0) [paper scale, session 4: NOT RUN (same); mu_eff undefined for PS: no frame with |v_r| > 1 um/hr in any replicate (the wound edge barely moves)]"}
+C36: {verdict: NOT RUN, reason: "as C35: mu_eff(PS) undefined [paper scale, session 4: NOT RUN (same); mu_eff undefined for PS: no frame with |v_r| > 1 um/hr in any replicate (the wound edge barely moves)]"}
+C44: {verdict: FAIL, reason: "all censored at 120 min under both adhesion models at E_s = 4 kPa: M not faster [paper scale, session 4: FAIL (same); catch: 0 of 6 levels (need 5); E_s=0.5: M 360, C 239, PS 360 min, p 0.999/1; E_s=1.0: M 360, C 241, PS 360 min, p 0.999/1; E_s=2.0: M 360, C 239, PS 360 min,...]"}
+C46: {verdict: FAIL, reason: "R = 10 and 15 um both censored at 120 min: t_c constant, no radius trend [paper scale, session 4: PASS (DIFFERENT); k_p = 0: rho = 0.955, p = 2.26e-16, n = 30 [ok]; k_p = 0.5: rho = 0.848, p = 6.35e-09, n = 29 [ok]; k_p = 1: rho = 0.8, p = 1.16e-07, n = 30 [ok]; k_p = 2: r...]"}
+C47: {verdict: FAIL, reason: "all censored: k_p* = 0 at both radii [paper scale, session 4: PASS (DIFFERENT); k_p* falls with R: k_p*(R) = 5: 0.5, 10: 0, 15: 0, 20: 0, 25: 0, 30: 0; rho = -0.655, p = 0.158; 0 increase(s) [ok]]"}
+C51: {verdict: FAIL, reason: "AR = 1 and 2 both censored at 120 min: no aspect-ratio trend [paper scale, session 4: FAIL (same); k_p = 0: rho = -0.934, p = 9.96e-12, n = 25 [ok]; k_p = 0.5: rho = -0.788, p = 2.89e-06, n = 25 [ok]; k_p = 1: rho = -0.308, p = 0.134, n = 25 [FAIL]; k_p = ...]"}
+C52: {verdict: FAIL, reason: "all censored: no intermediate optimum at AR = 1 or 2 [paper scale, session 4: FAIL (same); AR = 1.0: k_p* = 0 (mean t_c 234 min; t(0) = 234, t(1000) = 360), MW p = nan/nan, P_boot(intermediate) = 0 [FAIL]; AR = 1.5: k_p* = 0 (mean t_c 210 min; t(0)...]"}
+C56: {verdict: FAIL, reason: "concave shape eps = 0.2: all modes censored at 120 min, M not faster [paper scale, session 4: FAIL (same); eps = 0.1: M 360, C 224, PS 360 min; p 0.998/1 [FAIL]; eps = 0.15: M 360, C 213, PS 360 min; p 0.998/1 [FAIL]; eps = 0.2: M 360, C 173, PS 360 min; p 0.998/1...]"}
+C57: {verdict: NOT RUN, reason: "every CS and M run censored: the non-inferiority comparison is vacuous [paper scale, session 4: PASS (DIFFERENT); eps = 0.1: CS 187 vs M 360 + SEM 0 min [ok]; eps = 0.1 MW CS > M not significant (not scored): p = 0.998 [ok]; eps = 0.15: CS 175 vs M 360 + SEM 0 min [ok]; ...]"}
+C58: {verdict: PASS, reason: "PS edge speed rises with curvature: pooled slope a = 6.2 um^2/hr, bootstrap p = 0.001 (speeds < 1 um/hr) [paper scale, session 4: PASS (same); slope a > 0: a = 3.58 um^2/hr, b = -0.0941 um/hr, p_boot = 0.000999 [ok]; v_n(kappa<-0.05) < v_n(kappa>0.05): -0.672 vs 0.379 um/hr (n = 11863/120173) [ok]; ...]"}
+C59: {verdict: FAIL, reason: "crawling v_n depends on curvature: a = -1.5 um^2/hr, p = 0.002, |a| IQR(kappa) 0.71 > 0.2 mean v_n = 0.65 um/hr [paper scale, session 4: PASS (DIFFERENT); no curvature dependence: a = -1.07, p_boot(two-sided) = 0.002; |a| IQR = 0.544 vs 0.2 mean v_n = 0.569 um/hr [ok]]"}
+C64: {verdict: FAIL, reason: "PS theta density peaks at 180 deg with other maxima at 0 and 90 deg; 29 % of samples with |theta| > 3 pi/4 [paper scale, session 4: FAIL (same); mode bin at 0: mode bin centre 180 deg [FAIL]; unimodal: 1 other local maxima > 0.5 peak at 0 deg [FAIL]; |theta| > 3pi/4 < 0.1: 0.279 (replicate mean) [FAIL]]"}
+C65: {verdict: FAIL, reason: "circular variance of theta lower for crawling (0.76) than PS (0.94) [paper scale, session 4: FAIL (same); circvar C > PS: 0.805 vs 0.969, p_boot = 1 [FAIL]; secondary peak at pi: density 0.137 (|theta| >= 157.5 deg) vs 0.117 (112.5-135 deg) /rad [ok]]"}
+C66: {verdict: FAIL, reason: "guidance falls with k_p (rho -0.89 and -0.95 at p0 = 3.6, 4.2) [paper scale, session 4: FAIL (same); p0 = 2.6: rho = -0.717, p = 1.9e-07, n = 40 [FAIL]; p0 = 3: rho = -0.746, p = 3.35e-08, n = 40 [FAIL]; p0 = 3.4: rho = -0.787, p = 1.67e-09, n = 40 [FAIL]; p...]"}
+C67: {verdict: FAIL, reason: "guidance does not fall with p0 between 3.6 and 4.2 (rho >= 0 at every k_p) [paper scale, session 4: FAIL (same); k_p = 0: rho = 0.598, p = 0.000147, n = 35 [FAIL]; k_p = 0.5: rho = 0.512, p = 0.00166, n = 35 [FAIL]; k_p = 1: rho = 0.516, p = 0.0015, n = 35 [FAIL]; k_p =...]"}
+C68: {verdict: FAIL, reason: "T1 rate not increasing with p0 between 3.6 and 4.2 (|rho| < 0.3, p > 0.4) [paper scale, session 4: FAIL (same); k_p = 0: rho = -0.703, p = 2.49e-06, n = 35 [FAIL]; k_p = 0.5: rho = -0.262, p = 0.129, n = 35 [FAIL]; k_p = 1: rho = 0.0311, p = 0.859, n = 35 [FAIL]; k_p =...]"}
+C69: {verdict: FAIL, reason: "T1 rate highest at k_p = 1000 (88 and 30 /hr against 5-7 /hr) [paper scale, session 4: FAIL (same); p0 = 2.6: argmax k_p = 1e+03; means 13, 20.7, 16.7, 11.8, 11.6, 11.1, 12.5, 139 /hr; T1(1000) lowest: False; MW p vs 0/4 = 0.952/0.953 [FAIL]; p0 = 3: argmax...]"}
+C70: {verdict: FAIL, reason: "argmax T1 at k_p = 1000, argmin t_c at k_p = 0 (all censored) [paper scale, session 4: FAIL (same); p0 values agreeing: 0 of 7 (need 5); p0=2.6: argmax T1 k_p=1e+03, argmin t_c k_p=0; p0=3: argmax T1 k_p=1e+03, argmin t_c k_p=0; p0=3.4: argmax T1 k_p=1e+03,...]"}
+C71: {verdict: FAIL, reason: "all censored: no intermediate optimum at p0 = 3.6 or 4.2, no p0 trend [paper scale, session 4: FAIL (same); p0 = 2.6: k_p* = 0 (mean t_c 229 min; t(0) = 229, t(1000) = 360), MW p = nan/nan, P_boot(intermediate) = 0 [FAIL]; p0 = 3.0: k_p* = 0 (mean t_c 205 min; t(0)...]"}
+C77: {verdict: PASS, reason: "tissue energy higher with T1 off in 5 of 5 paired seeds (Wilcoxon p = 0.031) [paper scale, session 4: PASS (same); E_tissue off > on: off - on: mean 8.03e+03, 5 of 5 pairs > 0, Wilcoxon p = 0.0312 [ok]]"}
+C79: {verdict: FAIL, reason: "T1 on and off both censored at 120 min: no slow-down shown [paper scale, session 4: FAIL (same); t_c(on) < t_c(off): median on = 360 vs off = 360, p = 1, n = 5/5 [FAIL]]"}
+C81: {verdict: FAIL, reason: "t_c constant over every pooled run (all censored): no <SE>-t_c relation [paper scale, session 4: FAIL (same); pooled rho < 0, p < 0.001: rho = 0.244, p = 9.58e-19 [FAIL]; per sweep (not scored): fig2_AB: 0.724; fig2_CD: 0.594; fig3_AB: 0.11; fig4_CDE: 0.421; s8_AB: 0...]"}
+C82: {verdict: FAIL, reason: "0 of 9 meta-check cells pass (all censored) [paper scale, session 4: FAIL (same); pass fraction >= 0.9: 0 of 39 cells (0); failing: C31 E_s=0.1, C31 E_s=0.5, C31 E_s=1.0, C31 E_s=4.0, C31 E_s=16.0, C52 AR=1.0, C52 AR=1.5, C52 AR=2.0, C52 A...]"}
