@@ -13,6 +13,7 @@ reason (e.g. "substrate displacements not recorded"); <SE> then falls back to th
 from __future__ import annotations
 
 import json
+from functools import partial
 
 import numpy as np
 import xarray as xr
@@ -37,6 +38,18 @@ def params_coords(f) -> dict:
     coords["seed"] = ((), seed)
     coords["replicate"] = ((), seed)
     return coords
+
+
+def _put(out: dict, name, value, units, long_name, figure="", miss=None, **attrs):
+    """``out[name]`` = a 0-d variable with ``units``, ``long_name``, the ``figure`` it serves and,
+    when the run cannot give it, ``missing`` (the reason)."""
+    a = dict(units=units, long_name=long_name)
+    if figure:
+        a["figure"] = figure
+    if miss:
+        a["missing"] = miss
+    a.update(attrs)
+    out[name] = xr.DataArray(value, attrs=a)
 
 
 def _frac_window_mean(t, y, tc, lo, hi):
@@ -67,14 +80,7 @@ def summarize(trajectory, law: str = "paper", h_g: float | None = None, traction
     out = {}
     missing = {}
 
-    def put(name, value, units, long_name, figure="", miss=None, **attrs):
-        a = dict(units=units, long_name=long_name)
-        if figure:
-            a["figure"] = figure
-        if miss:
-            a["missing"] = miss
-        a.update(attrs)
-        out[name] = xr.DataArray(value, attrs=a)
+    put = partial(_put, out)
 
     # ------------------------------------------------------------------ closure
     c = f.closure
@@ -295,11 +301,7 @@ def _claim_reductions(f, out: dict, ser, gm):
     cannot give them (``ser``: the traction series or None; ``gm``: why geometry is missing)."""
     from scipy import stats
 
-    def put(name, value, units, long_name, figure="", miss=None):
-        a = dict(units=units, long_name=long_name, figure=figure)
-        if miss:
-            a["missing"] = miss
-        out[name] = xr.DataArray(value, attrs=a)
+    put = partial(_put, out)
 
     # C18: Spearman rho(A(t), |edge T_r(t)|) over the substrate frames with A >= 0.05 A0
     rho = pv = np.nan
@@ -370,11 +372,7 @@ def _pattern_reductions(f, out: dict, gm):
     ``out`` (spec 2.2): the early speed profile against distance from the wound boundary, the
     band width and near-edge speeds in the early [0.05, 0.3] and late [0.6, 0.9] t_c windows,
     and C_vv(r) at 0.3 t_c over r in [2R, 2R + 40] um. Censored runs use t_end for t_c."""
-    def put(name, value, units, long_name, figure, miss=None, **attrs):
-        a = dict(units=units, long_name=long_name, figure=figure, **attrs)
-        if miss:
-            a["missing"] = miss
-        out[name] = xr.DataArray(value, attrs=a)
+    put = partial(_put, out)
 
     win = f.closure["window"]
     prof = kinematics.speed_profile(f, 0.0, 0.15 * win) if not gm else None
