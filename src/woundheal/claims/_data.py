@@ -89,6 +89,12 @@ def tc(ds) -> tuple[np.ndarray, int, int]:
     return v[np.isfinite(v)], cens, failed
 
 
+def reps_all(da) -> np.ndarray:
+    """Replicate-level values of a 1-d (replicate) DataArray with NaN kept, so that two
+    observables of the same runs stay aligned pair by pair (:func:`reps` drops them)."""
+    return np.asarray(da.values, dtype=float).ravel()
+
+
 def all_failed(ds) -> bool:
     """True when every replicate of the cell(s) is a failed run (a model error, ``failed`` = 1)."""
     if "failed" not in ds:
@@ -237,6 +243,27 @@ def argmin_parts(ds, over: str, label: str, key: str, required=True) -> tuple[li
     return parts, oks
 
 
+def join_notes(*notes) -> str:
+    """The non-empty notes joined with "; "."""
+    return "; ".join(n for n in notes if n)
+
+
+def paired_part(name, lo, hi, labels=("on", "off")) -> Part:
+    """The spec's paired test (C14, C15, C77, C78): hi > lo pair by pair, by a one-sided Wilcoxon
+    p < 0.05 with >= 10 pairs, or all pairs in that direction with >= 5. Pairs with a NaN on either
+    side are dropped. ``labels``: names of (lo, hi) in the text."""
+    lo, hi = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
+    ok = np.isfinite(lo) & np.isfinite(hi)
+    d = hi[ok] - lo[ok]
+    if len(d) < 2:
+        return Part(name, None, why="(fewer than 2 pairs)")
+    p = float(stats.wilcoxon(d, alternative="greater").pvalue) if np.any(d != 0) else 1.0
+    k = int(np.sum(d > 0))
+    passed = (len(d) >= 10 and p < ALPHA) or (k == len(d) and len(d) >= 5)
+    return Part(name, bool(passed), f"{labels[1]} - {labels[0]}: mean {fmt(d.mean())}, {k} of {len(d)} pairs > 0, "
+                f"Wilcoxon p = {fmt(p)}", p=p)
+
+
 def censor_note(*cells) -> str:
     n_c = n_f = n = 0
     for ds in cells:
@@ -266,3 +293,8 @@ def t_max_of(ds) -> float:
         return float(json.loads(ds.attrs.get("params", "{}")).get("t_max", float("nan")))
     except (TypeError, ValueError):
         return float("nan")
+
+
+def censored_windows_note(ds) -> str:
+    """:func:`censor_note`, adding that the t_c windows of censored runs are fractions of t_end."""
+    return join_notes(censor_note(ds), "windows of censored runs are fractions of t_end" if tc(ds)[1] else "")

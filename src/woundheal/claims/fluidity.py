@@ -6,7 +6,8 @@ from scipy import stats
 
 from ._core import NotRun, Outcome, Part, check, fmt
 from ._data import (ALPHA, TC, argmin_parts, censor_note, constant, dim_values, frac_needed, mode_sel, mw_less,
-                    mw_part, need_levels, pairs, reps, rng, sel, spearman, tc, trend_part, var, failed_levels)
+                    mw_part, need_levels, pairs, reps, rng, sel, spearman, tc, trend_part, var, failed_levels,
+                    join_notes, paired_part)
 
 #: centres of the 24 theta bins of ``theta_density`` (deg), in storage order
 THETA_CENTRES = np.sort(np.where(np.arange(24) * 15.0 > 180.0, np.arange(24) * 15.0 - 360.0, np.arange(24) * 15.0))
@@ -195,9 +196,9 @@ def c74(s):
     parts += [trend_part(f"C p0 = {fmt(p)}", *pairs(sel(c, p0=p), "v0", TC), -1) for p in dim_values(c, "p0")]
     dropped = sorted({fmt(v) for k in dim_values(a, "k_p") for v in failed_levels(sel(a, k_p=k), "v0")}
                      | {fmt(v) for p in dim_values(c, "p0") for v in failed_levels(sel(c, p0=p), "v0")})
-    note = "; ".join(x for x in (censor_note(a), f"v0 = {', '.join(dropped)} dropped where every run failed "
-                                 "(interior cells squeezed to zero area, docs/accuracy.md)" if dropped else "") if x)
-    return Outcome(parts, note=note)
+    return Outcome(parts, note=join_notes(censor_note(a), f"v0 = {', '.join(dropped)} dropped where every run "
+                                          "failed (interior cells squeezed to zero area, docs/accuracy.md)"
+                                          if dropped else ""))
 
 
 @check("C75", "\"argmin intermediate\" at each v0")
@@ -243,21 +244,11 @@ def _t1_pairs(s, name):
     return np.array(a), np.array(b), g
 
 
-def _paired_part(name, on, off):
-    d = off - on
-    if len(d) < 2:
-        return Part(name, None, why="(fewer than 2 pairs)")
-    p = float(stats.wilcoxon(d, alternative="greater").pvalue) if np.any(d != 0) else 1.0
-    k = int(np.sum(d > 0))
-    ok = (len(d) >= 10 and p < ALPHA) or (k == len(d) and len(d) >= 5)
-    return Part(name, bool(ok), f"off - on: mean {fmt(d.mean())}, {k} of {len(d)} pairs > 0, Wilcoxon p = {fmt(p)}", p=p)
-
-
 @check("C77", "k_p = 4, paired seeds: time-mean tissue energy over [0.2, 1] t_c(on) higher with T1 off; Wilcoxon "
               "p < 0.05 with 10 pairs, or 5 of 5 pairs")
 def c77(s):
     on, off, g = _t1_pairs(s, "ts_tissue_energy")
-    return Outcome([_paired_part("E_tissue off > on", on, off)], n=f"{len(on)} pairs",
+    return Outcome([paired_part("E_tissue off > on", on, off)], n=f"{len(on)} pairs",
                    note="series resampled every 0.6 min; censored T1-on runs use t_max as t_c(on); " + censor_note(g))
 
 
@@ -265,7 +256,7 @@ def c77(s):
 def c78(s):
     a_on, a_off, g = _t1_pairs(s, "ts_mean_shape_index")
     b_on, b_off, _ = _t1_pairs(s, "ts_sd_shape_index")
-    return Outcome([_paired_part("q off > on", a_on, a_off), _paired_part("SD(q) off > on", b_on, b_off)],
+    return Outcome([paired_part("q off > on", a_on, a_off), paired_part("SD(q) off > on", b_on, b_off)],
                    n=f"{len(a_on)} pairs", note="paired test as in C77")
 
 

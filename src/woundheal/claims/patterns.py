@@ -4,19 +4,18 @@ from __future__ import annotations
 import numpy as np
 from scipy import stats
 
+from ..observables.summary import N_OPPOSITE_BINS, N_PROFILE_BINS
 from ._core import NotRun, Outcome, Part, check, fmt
-from ._data import ALPHA, censor_note, frac_needed, mode_sel, mw_part, reps, spearman, var
-
-PROFILE_BINS = 10
-OPPOSITE_BINS = 20
+from ._data import (ALPHA, censor_note, censored_windows_note, frac_needed, join_notes, mode_sel, mw_part,
+                    paired_part, reps, reps_all, spearman, var)
 
 
 def _profile(g, q):
     """Replicate-pooled bin means of the early speed profile (weighted by samples per bin) and the
     pooled sample counts, over the 5-um distance bins."""
-    n = np.array([np.nansum(np.asarray(var(g, f"speed_profile_n_{i:02d}").values, float)) for i in range(PROFILE_BINS)])
+    n = np.array([np.nansum(np.asarray(var(g, f"speed_profile_n_{i:02d}").values, float)) for i in range(N_PROFILE_BINS)])
     m = []
-    for i in range(PROFILE_BINS):
+    for i in range(N_PROFILE_BINS):
         v = np.asarray(var(g, f"speed_profile_{q}_{i:02d}").values, float).ravel() if n[i] > 0 else np.zeros(0)
         w = np.asarray(g[f"speed_profile_n_{i:02d}"].values, float).ravel() if n[i] > 0 else np.zeros(0)
         ok = np.isfinite(v) & np.isfinite(w) & (w > 0)
@@ -44,63 +43,31 @@ def c13(s):
         parts.append(Part(f"max of {label} in the first occupied bin", bool(k == occ[0]),
                           f"max in [{5 * k}, {5 * k + 5}) um, first occupied [{5 * occ[0]}, {5 * occ[0] + 5}) um"))
     return Outcome(parts, n=str(g.sizes.get("replicate", 0)),
-                   note=_join("first occupied bin (>= 5 % of the fullest bin's samples) instead of [0, 5) um: "
-                              "wound-edge centroids lie about half a cell from the boundary, so [0, 5) um is usually "
-                              "empty (docs/claims.md)", _censored_windows(g)))
-
-
-def _paired_lower(name, early, late, what):
-    """Spec C14: late < early paired across replicates; one-sided Wilcoxon p < 0.05 with >= 10
-    pairs, else every pair in the right direction (5 of 5)."""
-    e, l = np.asarray(early, float), np.asarray(late, float)
-    ok = np.isfinite(e) & np.isfinite(l)
-    e, l = e[ok], l[ok]
-    if len(e) < 5:
-        return Part(name, None, f"n = {len(e)}", why="(fewer than 5 replicates with both windows)")
-    k = int(np.sum(l < e))
-    txt = f"{what}: early {fmt(np.mean(e))}, late {fmt(np.mean(l))}, {k} of {len(e)} pairs lower"
-    if len(e) >= 10:
-        dd = e - l
-        p = float(stats.wilcoxon(dd, alternative="greater").pvalue) if np.any(dd != 0) else 1.0
-        return Part(name, bool(p < ALPHA), txt + f", Wilcoxon p = {fmt(p)}", p=p)
-    return Part(name, bool(k == len(e)), txt + " (need all)")
+                   note=join_notes("first occupied bin (>= 5 % of the fullest bin's samples) instead of [0, 5) um: "
+                                   "wound-edge centroids lie about half a cell from the boundary, so [0, 5) um is "
+                                   "usually empty (docs/claims.md)", censored_windows_note(g)))
 
 
 @check("C14", "band width w(t) of high |v_r|: mean over [0.6, 0.9] t_c < over [0.05, 0.3] t_c, paired (one-sided "
               "Wilcoxon p < 0.05 with 10 replicates, or 5 of 5)")
 def c14(s):
     g = s.sweep("fig1", "CF")
-    part = _paired_lower("w late < early", reps_all(var(g, "band_width_early")), reps_all(var(g, "band_width_late")),
-                         "mean w (um)")
+    part = paired_part("w late < early", reps_all(var(g, "band_width_late")), reps_all(var(g, "band_width_early")),
+                       labels=("late", "early"))
     return Outcome([part], n=str(g.sizes.get("replicate", 0)),
-                   note=_join("w(t) = first 5-um bin whose |v_r| drops below half the first occupied bin's (d_max = "
-                              "50 um when none does)", _censored_windows(g)))
+                   note=join_notes("w(t) = first 5-um bin whose |v_r| drops below half the first occupied bin's "
+                                   "(d_max = 50 um when none does); mean w in um", censored_windows_note(g)))
 
 
 @check("C15", "mean |v_theta| (d < 10 um) and |v_theta|/|v_r| lower in [0.6, 0.9] t_c than in [0.05, 0.3] t_c, "
               "paired as C14")
 def c15(s):
     g = s.sweep("fig1", "CF")
-    parts = [_paired_lower("|v_theta| late < early", reps_all(var(g, "near_vtheta_early")),
-                           reps_all(var(g, "near_vtheta_late")), "mean |v_theta| (um/hr)"),
-             _paired_lower("|v_theta|/|v_r| late < early", reps_all(var(g, "near_ratio_early")),
-                           reps_all(var(g, "near_ratio_late")), "ratio")]
-    return Outcome(parts, n=str(g.sizes.get("replicate", 0)), note=_censored_windows(g))
-
-
-def _join(*notes):
-    return "; ".join(n for n in notes if n)
-
-
-def _censored_windows(g):
-    """The censoring note, saying that the t_c windows of censored runs are fractions of t_end."""
-    c = censor_note(g)
-    return f"{c}; windows of censored runs are fractions of t_end" if "censored" in c else c
-
-
-def reps_all(da):
-    """Replicate-level values of a 1-d DataArray, NaN kept (so that pairs stay aligned)."""
-    return np.asarray(da.values, dtype=float).ravel()
+    parts = [paired_part("|v_theta| late < early", reps_all(var(g, "near_vtheta_late")),
+                         reps_all(var(g, "near_vtheta_early")), labels=("late", "early")),
+             paired_part("|v_theta|/|v_r| late < early", reps_all(var(g, "near_ratio_late")),
+                         reps_all(var(g, "near_ratio_early")), labels=("late", "early"))]
+    return Outcome(parts, n=str(g.sizes.get("replicate", 0)), note=censored_windows_note(g))
 
 
 def _share(x, need_frac=(4, 5)):
@@ -120,7 +87,7 @@ def c16(s):
              Part("late T_r < 0", bool(k2 >= need), f"{k2} of {n2} (need {need}); mean {fmt(np.mean(l))} Pa"),
              Part("sign change at coverage 0.3-0.95", None, required=False,
                   why="(edge T_r(t) series not in the summaries)")]
-    return Outcome(parts, n=str(n1), note=censor_note(g) + ("; windows of censored runs use t_end" if censor_note(g) else ""))
+    return Outcome(parts, n=str(n1), note=censored_windows_note(g))
 
 
 @check("C17", "k_p = 0: edge T_r > 0 in >= 90 % of frames; mean T_r 10-30 um from the edge < 0 over time")
@@ -278,7 +245,7 @@ def c27(s):
     parts = []
     for m in ("C", "PS", "M"):
         cell = mode_sel(g, m)
-        names = [f"cvv_opposite_{j:02d}" for j in range(OPPOSITE_BINS)]
+        names = [f"cvv_opposite_{j:02d}" for j in range(N_OPPOSITE_BINS)]
         if any(nm not in cell for nm in names):
             parts.append(Part(f"{m}: min C_vv < -0.05", None, why="(C_vv bins not in this summary: summarised "
                               "before the reduction existed)"))
@@ -297,4 +264,5 @@ def c27(s):
             parts.append(Part("PS: per replicate", bool(k >= need), f"{k} of {n} (need {need}); minima "
                               + ", ".join(fmt(x, 2) for x in per)))
     return Outcome(parts, n=str(g.sizes.get("replicate", 0)),
-                   note="C_vv bins with fewer than 20 pairs are dropped; R = the run's wound radius; " + censor_note(g))
+                   note=join_notes("C_vv bins with fewer than 20 pairs are dropped; R = the run's wound radius",
+                                   censor_note(g)))
