@@ -145,7 +145,7 @@ def run_knob_value(params: Mapping, seeds, out, tissue_cache=None, progress=None
     import xarray as xr
 
     from .params import Params
-    from .pipeline import _model_errors
+    from .pipeline import model_errors
     from .simulation import simulate
 
     p = Params.from_dict(dict(params))
@@ -155,7 +155,7 @@ def run_knob_value(params: Mapping, seeds, out, tissue_cache=None, progress=None
 
     try:
         simulate(dataclasses.replace(p, N=20, R=4.0, t_max=min(p.t_max, 0.3), relax_time=0.0), seed=0)
-    except _model_errors():
+    except model_errors():
         pass
     recs = []
     for s in seeds:
@@ -163,7 +163,7 @@ def run_knob_value(params: Mapping, seeds, out, tissue_cache=None, progress=None
         try:
             ds = simulate(p, seed=int(s), tissue_cache=tissue_cache)
             r = _run_record(ds)
-        except _model_errors() as e:  # model failures, recorded
+        except model_errors() as e:  # model failures, recorded
             r = dict(tc=math.nan, mean_se=math.nan, wall=time.perf_counter() - t0, steps=-1,
                      t_end=math.nan, area=np.zeros(0), error=str(e).splitlines()[0][:400])
         recs.append(r)

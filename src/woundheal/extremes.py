@@ -42,13 +42,13 @@ K_P = (0.0, 1000.0)
 
 def _one(params: Mapping, seed: int, tissue_cache) -> dict:
     from .params import Params
-    from .pipeline import _model_errors
+    from .pipeline import model_errors
     from .simulation import simulate
 
     t0 = time.perf_counter()
     try:
         ds = simulate(Params(**params), seed, tissue_cache=tissue_cache)
-    except _model_errors() as e:
+    except model_errors() as e:
         return dict(status="error", message=str(e).split(". Parameters")[0][:300],
                     wall_s=time.perf_counter() - t0)
     a = np.asarray(ds["wound_area"].values, float)

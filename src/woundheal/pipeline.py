@@ -40,7 +40,7 @@ from typing import Any, Iterable, Mapping
 __all__ = [
     "load_config", "check_config", "figure_names", "sweeps_of", "sweep_points", "point_params",
     "canonical_params", "run_id", "seed_for", "expand_grid", "run_table", "replicate_chunks",
-    "run_point", "summarize_run", "summarize_point", "summarize_figure", "read_summary",
+    "run_point", "model_errors", "summarize_run", "summarize_point", "summarize_figure", "read_summary",
     "write_summary", "render_figure", "SCENE_KEYS", "SERIES",
     "VIDEO_SETTINGS", "video_names", "video_settings", "video_panels", "video_runs", "check_videos",
 ]
@@ -492,7 +492,11 @@ def failed_run(params, seed: int, rid: str, replicate: int, error: BaseException
                    woundheal_version=__version__, n_steps=0))
 
 
-def _model_errors():
+def model_errors() -> tuple:
+    """The exceptions that mean the model could not complete a run (a folded cell, a wound that
+    cannot be cut, a broken mesh): recorded as a failed run, never a crash of the pipeline. Every
+    runner (pipeline, accuracy, scenes, corners) catches exactly these. Imported lazily so the
+    pipeline module stays cheap to import at DAG build."""
     from .mesh import MeshError
     from .simulation import SimulationError
     from .tissue import TissueError
@@ -548,7 +552,7 @@ def run_point(params_dict: Mapping, replicates: Iterable[int], out_paths: Iterab
             log.info("rep %d (seed %d) -> %s", rep, seed, out)
             try:
                 ds = simulate(params, seed=seed, progress=progress, tissue_cache=tissue_cache)
-            except _model_errors() as e:
+            except model_errors() as e:
                 log.error("run %s rep %d (seed %d) failed: %s: %s", rid, rep, seed, type(e).__name__, e)
                 if on_error == "stop":
                     raise

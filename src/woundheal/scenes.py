@@ -90,14 +90,14 @@ def distinct_scenes(config) -> list[dict]:
 def _run(params: Mapping, seed: int, tissue_cache, keep_file: Path | None = None) -> dict:
     """One simulation: wall time (s, tissue excluded), trajectory bytes, A(t)/A(0), SE(t), t_c."""
     from .params import Params
-    from .pipeline import _model_errors
+    from .pipeline import model_errors
     from .simulation import simulate
 
     t0 = time.perf_counter()
     c0 = time.process_time()
     try:
         ds = simulate(Params(**params), seed, tissue_cache=tissue_cache)
-    except _model_errors() as e:
+    except model_errors() as e:
         # recorded, as the pipeline records it (on_simulation_error: record)
         return dict(wall_s=time.perf_counter() - t0, cpu_s=time.process_time() - c0,
                     bytes=math.nan, time=np.zeros(0),

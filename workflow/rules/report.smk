@@ -28,7 +28,7 @@ rule calibration:
     output:
         "results/methods/summary.nc",
     params:
-        seeds=[pipeline.seed_for(None, k, SEEDS["base"]) for k in range(3)],
+        seeds=[pipeline.seed_for(None, k, SEEDS["base"], SEEDS.get("common", True)) for k in range(3)],
         overrides=config.get("defaults", {}),
     log:
         "results/logs/methods/calibration.log",
