@@ -1,11 +1,14 @@
-"""Edge extrusion (topology.extrude_edge_cells): an outer-boundary cell squeezed below
-extrude_area A0 leaves the tissue instead of inverting; the mesh stays valid, the wound loop is
-untouched, and a run that never hits the threshold is unchanged."""
+"""Cell removal below extrude_area A0: edge extrusion (topology.extrude_edge_cells) of an
+outer-boundary cell, absorption into a neighbour (topology.absorb_small_cells) of any other.
+The mesh stays valid, the wound loop is untouched, absorption conserves the covered area, and
+a run that never hits the threshold is unchanged."""
 import numpy as np
 import pytest
 
 from woundheal import topology
+from woundheal.geometry import cell_geometry
 from woundheal.mesh import _check_topology
+from woundheal.simulation import Simulation
 
 
 def _outer_cells(st, bs):
@@ -54,3 +57,58 @@ def test_extrusion_off_is_bit_identical_when_no_cell_collapses():
     b = simulate(Params(t_max=6.0, N=60, R=8.0, relax_time=2.0, extrude_area=0.0), seed=3)
     np.testing.assert_array_equal(a["wound_area"].values, b["wound_area"].values)
     assert int(a.attrs.get("n_extruded", 0)) == 0
+
+
+def test_absorbing_cells_keeps_the_mesh_the_wound_and_the_area(holed_patch):
+    from woundheal.mesh import check_mesh
+
+    st = holed_patch
+    bs = topology.boundary(st)
+    wound_before = np.sort(bs[5][bs[4] != 2])
+    outer_before = np.sort(bs[5][bs[4] == 2])
+    A, _, _, _ = cell_geometry(st.cells, st.cell_n, st.x, st.y)
+    covered = A[st.cell_n > 0].sum()
+    n_alive = int(st.alive[:st.n_vert].sum())
+    on_wound = {i for i in range(st.n_cells) if np.any(bs[0][i, :st.cell_n[i]] == 1)}
+    # the wound-edge cells first, then every cell is a candidate (interior and outer alike)
+    out = topology.absorb_small_cells(st, 1e9, exclude=set(range(st.n_cells)) - on_wound)
+    assert out, "no wound-edge cell was absorbed"
+    out += topology.absorb_small_cells(st, 1e9)
+    assert len(out) >= 10
+    for c, area, nv, j in out:
+        assert st.cell_n[c] == 0 and st.mode[c] == 0 and st.cell_n[j] > 0 and j != c
+    check_mesh(st.cells, st.cell_n, st.x, st.y, st.alive, "after absorption")
+    vc, vcn = st.vc.copy(), st.vcn.copy()
+    st.rebuild_adjacency()
+    for v in range(st.n_vert):
+        assert sorted(vc[v, :vcn[v]]) == sorted(st.vc[v, :st.vcn[v]])
+    after = topology.boundary(st)
+    np.testing.assert_array_equal(np.sort(after[5][after[4] != 2]), wound_before)
+    np.testing.assert_allclose(np.sort(after[5][after[4] == 2]), outer_before)
+    A2, _, _, _ = cell_geometry(st.cells, st.cell_n, st.x, st.y)
+    np.testing.assert_allclose(A2[st.cell_n > 0].sum(), covered, rtol=1e-12)
+    assert int(st.alive[:st.n_vert].sum()) == n_alive - sum(e[2] for e in out)
+
+
+def test_absorption_below_the_threshold_changes_nothing(holed_patch):
+    st = holed_patch
+    cells = st.cells.copy()
+    assert topology.absorb_small_cells(st, 1e-6) == []
+    np.testing.assert_array_equal(st.cells, cells)
+
+
+@pytest.mark.slow
+def test_fast_self_propulsion_absorbs_instead_of_inverting():
+    """v0 = 30 um/hr, k_p = 1000, seed 1 (the extremes corner): an interior cell squeezed into
+    a folded strip went through zero area at 80 min and stopped the run; with absorption the
+    run goes on, the absorbed cells' loops are empty and their absorbers' are not."""
+    from woundheal import Params
+
+    sim = Simulation(Params(v0=30.0, k_p=1000.0, t_max=95.0), seed=1)
+    sim.run()
+    st = sim.st
+    ev = [e for e in sim.extrusion_events if e[4] >= 0]
+    assert ev and sim.st.t * 60.0 >= 95.0 - 1e-6
+    assert _check_topology(st.cells, st.cell_n, st.alive) < 0
+    for _, c, area, _, j in ev:
+        assert 0.0 < area < 2.0 and st.cell_n[c] == 0 and j != c

@@ -1,5 +1,6 @@
 """Topology changes keep the mesh valid: hypothesis drives random sequences of moves,
-subdivisions, merges and T1s, and the invariants are checked after each."""
+subdivisions, merges, T1s and cell removals (extrusion, absorption), and the invariants are
+checked after each."""
 import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st_
@@ -112,7 +113,7 @@ def test_boundary_t1_removes_a_cell_from_the_wound_edge(holed_patch):
 
 @settings(max_examples=25, deadline=None)
 @given(seed=st_.integers(0, 10_000),
-       ops=st_.lists(st_.tuples(st_.sampled_from(["move", "refine", "t1"]),
+       ops=st_.lists(st_.tuples(st_.sampled_from(["move", "refine", "t1", "remove"]),
                                 st_.floats(0.05, 1.0)), min_size=3, max_size=12))
 def test_random_topology_sequences_keep_invariants(seed, ops):
     rng = np.random.default_rng(seed)
@@ -134,6 +135,14 @@ def test_random_topology_sequences_keep_invariants(seed, ops):
         elif op == "refine":
             topology.refine(st, 0.75 + 2.5 * a, 0.25 + 0.5 * a, 1.0)
             _valid(st, f"op {q} refine")
-        else:
+        elif op == "t1":
             topology.t1_step(st, 0.5 + 3.0 * a, mode, K, A0, GAMMA, -2 * GAMMA * P0, 300.0)
             _valid(st, f"op {q} t1")
+        else:
+            # cell removal with a threshold that catches the smaller cells: edge extrusion, then
+            # absorption of the rest
+            A_min = 40.0 + 60.0 * a
+            topology.extrude_edge_cells(st, topology.boundary(st), A_min)
+            _valid(st, f"op {q} extrude")
+            topology.absorb_small_cells(st, A_min)
+            _valid(st, f"op {q} absorb")

@@ -3,7 +3,8 @@
 
 1. adhesion update (unbinding, binding to the nearest node)
 2. edge refinement (subdivide, merge)
-3. T1 transitions, then edge extrusion of outer-boundary cells below ``extrude_area`` A0
+3. T1 transitions, then removal of cells below ``extrude_area`` A0: edge extrusion of
+   outer-boundary cells, absorption into a neighbour of the others
 4. mode update (crawl -> purse-string at rate k_p, or the curvature rule)
 5. move vertices (Eq. 2, Eq. 3) and substrate nodes
 6. diffuse bulk polarities
@@ -133,7 +134,8 @@ class Simulation:
         # wound cell at the first update (A15)
         self.p_switch = min(1.0, p.k_p * ip["dt"])
         self.t1_events: list[tuple] = []
-        # (time min, cell, area um^2, vertices deleted, neighbour cells): see topology.extrude_edge_cells
+        # (time min, cell, area um^2, vertices deleted, absorbing cell or -1 for an edge
+        # extrusion): see topology.extrude_edge_cells and topology.absorb_small_cells
         self.extrusion_events: list[tuple] = []
         self._last_areas = None
         self.bs = topology.boundary(st)
@@ -220,7 +222,13 @@ class Simulation:
             ext = topology.extrude_edge_cells(st, bs, ip["A_extrude"], self._last_areas)
             if ext:
                 for (c, a, nv, nb) in ext:
-                    self.extrusion_events.append((st.t * 60.0, c, a, nv, nb))
+                    self.extrusion_events.append((st.t * 60.0, c, a, nv, -1))
+                bs = topology.boundary(st)
+            # what extrusion cannot remove (interior and wound cells, pinches) is absorbed
+            absd = topology.absorb_small_cells(st, ip["A_extrude"], self._last_areas)
+            if absd:
+                for (c, a, nv, j) in absd:
+                    self.extrusion_events.append((st.t * 60.0, c, a, nv, j))
                 bs = topology.boundary(st)
         self.bs = bs
         edge_flag, v_flag = bs[0], bs[1]
@@ -299,9 +307,10 @@ class Simulation:
             i = int(np.argmin(areas))
             raise self._error(f"cell {i} inverted (area {areas[i]:.3g} um^2)",
                               "Cells collapse when forces outrun the time step: reduce dt, or "
-                              "check gamma_ps, f_p and K. (Outer-boundary cells are extruded "
-                              "below extrude_area A0; this one is interior, on the wound, or its "
-                              "removal would have pinched the boundary, or extrude_area = 0.)")
+                              "check gamma_ps, f_p and K. (Cells below extrude_area A0 are extruded "
+                              "or absorbed by a neighbour; this one went from above the threshold "
+                              "to zero in one step, no neighbour could absorb it, or "
+                              "extrude_area = 0.)")
         edge_flag, v_flag = bs[0], bs[1]
         pu, pv, nps = purse_string_edges(st.cells, st.cell_n, edge_flag, st.mode)
         if nps:

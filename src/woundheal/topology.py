@@ -18,11 +18,11 @@ import math
 import numpy as np
 from numba import njit
 
-from .geometry import cell_geometry, cell_is_simple
+from .geometry import cell_geometry, cell_is_simple, polygon_is_simple, polygon_signed_area
 from .mesh import MAXVC, find_pos
 
 __all__ = ["subdivide_edges", "merge_vertices", "t1_transitions", "T1_INTERNAL", "T1_WOUND_REMOVAL",
-           "T1_WOUND_INSERTION", "T1_OUTER", "extrude_edge_cells"]
+           "T1_WOUND_INSERTION", "T1_OUTER", "extrude_edge_cells", "absorb_small_cells"]
 
 T1_INTERNAL, T1_WOUND_REMOVAL, T1_WOUND_INSERTION, T1_OUTER = 0, 1, 2, 3
 
@@ -520,4 +520,113 @@ def extrude_edge_cells(st, bs, A_min, areas=None):
             st.vc[vs], st.vcn[vs], st.alive[vs], st.bound[vs], st.node[vs] = saved[3:]
             continue
         out.append((int(i), float(A[i]), int(private.size), tuple(nbrs)))
+    return out
+
+
+def _shared_runs(st, c):
+    """For each neighbour j of cell c: the runs of consecutive edges of c's loop that j also
+    holds (reversed), as a dict j -> list of (start position, number of edges)."""
+    n = int(st.cell_n[c])
+    loop = st.cells[c, :n]
+    other = np.array([_other_cell_with_edge(st.cells, st.cell_n, st.vc, st.vcn, c,
+                                            int(loop[k]), int(loop[(k + 1) % n]))
+                      for k in range(n)], np.int64)
+    runs = {}
+    if np.all(other == other[0]):
+        if other[0] >= 0:
+            runs[int(other[0])] = [(0, n)]
+        return runs
+    k0 = int(np.flatnonzero(other != np.roll(other, 1))[0])  # a position where a run starts
+    k = 0
+    while k < n:
+        j = int(other[(k0 + k) % n])
+        m = 1
+        while k + m < n and other[(k0 + k + m) % n] == j:
+            m += 1
+        if j >= 0:
+            runs.setdefault(j, []).append(((k0 + k) % n, m))
+        k += m
+    return runs
+
+
+def absorb_small_cells(st, A_min, areas=None, exclude=()):
+    """Cell absorption, the interior counterpart of :func:`extrude_edge_cells`: a cell whose
+    signed area is below ``A_min`` (um^2) and that edge extrusion did not remove (interior,
+    on the wound, or its extrusion would pinch the boundary) is merged into the neighbour with
+    which it shares the longest junction. The paper's model has no T2 rule; self-propulsion
+    v0 >= 15 um/hr squeezes interior cells into thin strips that go through zero area.
+
+    The shared junction must be one run of edges whose inner vertices belong to the two cells
+    only; those vertices die with their bonds, and the neighbour's loop takes the rest of the
+    cell's loop in place of the junction, so the neighbour gains the (tiny) area and every
+    boundary loop, the wound's included, is unchanged. The merged loop must have no repeated
+    vertex, a positive area and, where both cells were simple polygons, be simple. The cell's
+    row stays with ``cell_n = 0`` and mode bulk, as for extrusion. ``areas``: the cells' areas
+    from the last force evaluation (a cheap screen, as in :func:`extrude_edge_cells`);
+    ``exclude``: cells not to touch this step. Returns a list of
+    ``(cell, area, n_vertices_deleted, absorber)``."""
+    if areas is not None and areas.shape[0] == st.cell_n.shape[0]:
+        if not np.any((st.cell_n > 0) & (areas < 2.0 * A_min)):
+            return []
+    A, P, _, _ = cell_geometry(st.cells, st.cell_n, st.x, st.y)
+    cand = [int(i) for i in np.flatnonzero((st.cell_n > 0) & (A < A_min)) if int(i) not in exclude]
+    out = []
+    taken = set()  # cells changed this step: an absorber is not absorbed in the same pass
+    for c in sorted(cand, key=lambda i: (A[i], i)):
+        if c in taken:
+            continue
+        n = int(st.cell_n[c])
+        loop = st.cells[c, :n].copy()
+        runs = _shared_runs(st, c)
+
+        def run_length(j):
+            s, m = runs[j][0]
+            idx = (s + np.arange(m + 1)) % n
+            return float(np.sum(np.hypot(np.diff(st.x[loop[idx]]), np.diff(st.y[loop[idx]]))))
+
+        order = sorted((j for j in runs if len(runs[j]) == 1 and j not in taken),
+                       key=lambda j: (-run_length(j), j))
+        c_simple = bool(cell_is_simple(st.cells, st.cell_n, st.x, st.y, c))
+        for j in order:
+            s, m = runs[j][0]
+            if m >= n:
+                continue  # c lies inside j
+            inner = loop[(s + np.arange(1, m)) % n]
+            if inner.size and np.any(st.vcn[inner] != 2):
+                continue
+            a, b = int(loop[s]), int(loop[(s + m) % n])
+            rest = loop[(s + m + np.arange(n - m + 1)) % n]  # b ... a along c, the far side
+            nj = int(st.cell_n[j])
+            lj = st.cells[j, :nj]
+            kb = int(np.flatnonzero(lj == b)[0])
+            # j runs b -> ... -> a over the junction: m edges, m + 1 vertices
+            kept = lj[(kb + m + 1 + np.arange(nj - m - 1)) % nj]  # after a, up to before b
+            new = np.concatenate([rest, kept])
+            if np.unique(new).size != new.size or new.size < 3:
+                continue
+            px, py = st.x[new], st.y[new]
+            if not polygon_signed_area(px, py) > 0.0:
+                continue
+            if (c_simple and cell_is_simple(st.cells, st.cell_n, st.x, st.y, j)
+                    and not polygon_is_simple(px, py)):
+                continue
+            st.ensure_capacity(0, max_cell_growth=n)
+            st.cells[j, :] = -1
+            st.cells[j, :new.size] = new
+            st.cell_n[j] = new.size
+            st.cells[c, :] = -1
+            st.cell_n[c] = 0
+            st.mode[c] = 0
+            for v in loop:
+                _vc_remove(st.vc, st.vcn, v, c)
+            for v in rest[1:-1]:  # a and b were in j already
+                _vc_add(st.vc, st.vcn, v, j)
+            st.alive[inner] = False
+            st.bound[inner] = 0
+            st.node[inner] = -1
+            for v in inner:
+                _vc_remove(st.vc, st.vcn, v, j)
+            taken.update((c, j))
+            out.append((c, float(A[c]), int(inner.size), j))
+            break
     return out

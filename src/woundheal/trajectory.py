@@ -255,10 +255,11 @@ class Recorder:
         )
         xe = getattr(sim, "extrusion_events", [])
         data.update(
-            extrusion_time=("extrusion_event", np.array([e[0] for e in xe], float), {"units": "min", "long_name": "time of the edge extrusion"}),
-            extrusion_cell=("extrusion_event", np.array([e[1] for e in xe], np.int32), {"units": "index", "long_name": "extruded cell (empty loop from then on)"}),
+            extrusion_time=("extrusion_event", np.array([e[0] for e in xe], float), {"units": "min", "long_name": "time of the cell removal (edge extrusion or absorption)"}),
+            extrusion_cell=("extrusion_event", np.array([e[1] for e in xe], np.int32), {"units": "index", "long_name": "removed cell (empty loop from then on)"}),
             extrusion_area=("extrusion_event", np.array([e[2] for e in xe], float), {"units": "um^2", "long_name": "signed area of the cell when extruded"}),
             extrusion_n_vertices=("extrusion_event", np.array([e[3] for e in xe], np.int32), {"units": "1", "long_name": "vertices deleted with the cell"}),
+            extrusion_absorber=("extrusion_event", np.array([e[4] for e in xe], np.int32), {"units": "index", "long_name": "cell that absorbed the removed one; -1 for an edge extrusion"}),
         )
         attrs = dict(
             params=p.to_json(), seed=int(sim.seed), woundheal_version=__version__,
