@@ -1,12 +1,12 @@
-"""The initial-tissue cache: bit-identical runs, and a key that covers every parameter the
-tissue builder reads."""
+"""The initial tissue: a cache with bit-identical runs and a key that covers every parameter the
+tissue builder reads; a wound that cannot be cut takes the next Voronoi draw."""
 import dataclasses
 
 import numpy as np
 import pytest
 import xarray as xr
 
-from woundheal import tissue
+from woundheal import tissue, topology
 from woundheal.params import Params
 from woundheal.simulation import simulate
 from woundheal.tissue_cache import TISSUE_FIELDS, cached_wounded_tissue, tissue_key
@@ -96,3 +96,17 @@ def test_key_covers_every_parameter_the_builder_reads(monkeypatch):
                 fields.add(f.name)
     missing = fields - set(TISSUE_FIELDS)
     assert not missing, f"tissue builder depends on {sorted(missing)}, not in TISSUE_FIELDS"
+
+
+def test_a_wound_that_breaks_the_rim_takes_the_next_voronoi_draw():
+    """N = 50, R = 15 um, seed 1: the first draw's wound breaks through the thin rim (no hole
+    left); the builder takes the next draw of the same stream, deterministically."""
+    from woundheal.tissue import make_wounded_tissue
+
+    p = Params(N=50)
+    st, diag = make_wounded_tissue(p, np.random.default_rng([1, 0]), p.internal())
+    assert diag["attempts"] == 2
+    st2, diag2 = make_wounded_tissue(p, np.random.default_rng([1, 0]), p.internal())
+    np.testing.assert_array_equal(st.x, st2.x)
+    bs = topology.boundary(st)
+    assert int(np.sum(bs[4] == 1)) == 1 and int(np.sum(bs[4] == 2)) == 1

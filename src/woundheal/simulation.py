@@ -202,10 +202,10 @@ class Simulation:
                          p.probability == "linear", p.bind_snap, self.bs[1], lat.x_min, lat.y_min,
                          lat.a, lat.nx, lat.ny)
         # 2. refinement
-        n_split, n_merged = topology.refine(st, ip["L_max"], ip["L_min"], ip["L_star"], self.bs)
         # the boundary structure changes only with the topology (its loop areas are recomputed
         # from positions wherever they are used)
-        bs = topology.boundary(st) if (n_split or n_merged) else self.bs
+        n_split, n_merged, bs = topology.refine(st, ip["L_max"], ip["L_min"], ip["L_star"], self.bs,
+                                                return_boundary=True)
         # 3. T1 transitions
         if p.t1:
             eu, ev, ek, ec = topology.t1_step(st, ip["L_star"], st.mode, ip["K"], ip["A0"],

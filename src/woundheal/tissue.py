@@ -293,10 +293,31 @@ def _remove_cells(st: SimState, keep: np.ndarray) -> SimState:
 RELAX_DT = 0.001  # hr (3.6 s, Table 1): step of the pre-wound active relaxation
 
 
+TISSUE_ATTEMPTS = 5  # fresh Voronoi draws before a wound that cannot be cut is an error
+
+
 def make_wounded_tissue(params, rng: np.random.Generator, ip=None) -> tuple[SimState, dict]:
     """Build the relaxed, wounded tissue of Section 3.12 (no substrate yet).
 
-    Returns the state and a dict of diagnostics (cells removed, relaxation residual)."""
+    A draw whose wound does not leave one annulus of sound cells (in small tissues the hole
+    can break through the rim: N = 50, R = 15 um, 1 seed in 40) is replaced by the next draw
+    of the same ``rng``, up to ``TISSUE_ATTEMPTS``; the draw used is deterministic and recorded
+    as ``tissue_attempts``. Returns the state and a dict of diagnostics (cells removed,
+    relaxation residual)."""
+    errors = []
+    for attempt in range(1, TISSUE_ATTEMPTS + 1):
+        try:
+            st, diag = _wounded_tissue_once(params, rng, ip)
+        except TissueError as e:
+            errors.append(str(e))
+            continue
+        diag["attempts"] = attempt
+        return st, diag
+    raise TissueError(f"no wounded tissue in {TISSUE_ATTEMPTS} Voronoi draws; the last: "
+                      f"{errors[-1]} (a wound too large for N = {params.N} cells? raise N)")
+
+
+def _wounded_tissue_once(params, rng: np.random.Generator, ip=None) -> tuple[SimState, dict]:
     p = params
     ip = dict(ip or p.internal())
     # Above p0 ~ 3.7 the perimeter term pulls every edge longer (negative line tension): the

@@ -428,8 +428,11 @@ def boundary(st, min_loop_area=1.0):
                               min_loop_area)
 
 
-def refine(st, L_max, L_min, L_star, bs=None):
-    """Edge refinement (step 2 of Section 3.13): subdivide, then merge. Returns (n_split, n_merged)."""
+def refine(st, L_max, L_min, L_star, bs=None, return_boundary=False):
+    """Edge refinement (step 2 of Section 3.13): subdivide, then merge. Returns (n_split,
+    n_merged), and with ``return_boundary`` also the boundary structure of the refined mesh
+    (the one built after the splits when nothing was merged or renumbered since, else a new
+    one; ``bs`` itself when nothing changed)."""
     if bs is None:
         bs = boundary(st)
     edge_flag, v_flag = bs[0], bs[1]
@@ -445,9 +448,14 @@ def refine(st, L_max, L_min, L_star, bs=None):
         bs = boundary(st)
     n_merged = merge_vertices(st.cells, st.cell_n, st.vc, st.vcn, st.x, st.y, st.alive, st.bound,
                               st.node, st.n_vert, L_min, L_star, L_seg, bs[1])
-    if st.n_vert > 1.5 * max(1, int(st.alive[:st.n_vert].sum())) + 64:
+    compacted = st.n_vert > 1.5 * max(1, int(st.alive[:st.n_vert].sum())) + 64
+    if compacted:
         st.compact()
-    return n_split, n_merged
+    if not return_boundary:
+        return n_split, n_merged
+    if n_merged or compacted:
+        bs = boundary(st)
+    return n_split, n_merged, bs
 
 
 def t1_step(st, L_star, mode, K, A0, Gamma, gamma, gamma_ps, bs=None, max_events=64,
