@@ -112,3 +112,25 @@ def test_fast_self_propulsion_absorbs_instead_of_inverting():
     assert _check_topology(st.cells, st.cell_n, st.alive) < 0
     for _, c, area, _, j in ev:
         assert 0.0 < area < 2.0 and st.cell_n[c] == 0 and j != c
+
+
+def test_absorption_that_would_retrace_the_loops_at_a_pinch_is_undone():
+    """A hole touching the outer boundary at one vertex (a pinch): absorbing the square moves a
+    boundary edge to another cell, and the loops traced through the pinch change (the wound
+    would vanish), so the absorption is undone and the mesh is as before."""
+    from woundheal.state import SimState
+
+    P = {"p0": (0, 0), "p1": (2, 0), "p2": (2, 2), "p3": (0, 2), "u": (1, 2.5), "w": (2.5, 3),
+         "t": (-1, 3), "s": (-1, 0), "r1": (4, 0), "r2": (4, 2)}
+    idx = {k: i for i, k in enumerate(P)}
+    xy = 10.0 * np.array(list(P.values()), float)
+    polys = [["p0", "p1", "p2", "p3"], ["p0", "p3", "u", "p2", "w", "t", "s"],
+             ["p1", "r1", "r2", "p2"]]
+    st = SimState.from_polygons(xy[:, 0], xy[:, 1], [[idx[v] for v in p] for p in polys])
+    before = topology.boundary(st)
+    assert before[6] == 1 and sorted(before[4]) == [1, 2]
+    cells, vcn = st.cells.copy(), st.vcn.copy()
+    assert topology.absorb_small_cells(st, 1e9, exclude={1, 2}) == []
+    np.testing.assert_array_equal(st.cells, cells)
+    np.testing.assert_array_equal(st.vcn, vcn)
+    assert sorted(topology.boundary(st)[4]) == [1, 2]

@@ -557,6 +557,17 @@ def _shared_runs(st, c):
     return runs
 
 
+def _same_loops(a, b):
+    """Same boundary loops (kinds and areas) in two boundary structures."""
+    if not np.array_equal(np.sort(a[4]), np.sort(b[4])):
+        return False
+    for kind in (1, 2):
+        if not np.allclose(np.sort(a[5][a[4] == kind]), np.sort(b[5][b[4] == kind]),
+                           rtol=1e-9, atol=1e-9):
+            return False
+    return True
+
+
 def absorb_small_cells(st, A_min, areas=None, exclude=()):
     """Cell absorption, the interior counterpart of :func:`extrude_edge_cells`: a cell whose
     signed area is below ``A_min`` (um^2) and that edge extrusion did not remove (interior,
@@ -569,16 +580,19 @@ def absorb_small_cells(st, A_min, areas=None, exclude=()):
     cell's loop in place of the junction, so the neighbour gains the (tiny) area and every
     boundary loop, the wound's included, is unchanged. The merged loop must have no repeated
     vertex, a positive area and, where both cells were simple polygons, be simple. The cell's
-    row stays with ``cell_n = 0`` and mode bulk, as for extrusion. ``areas``: the cells' areas
-    from the last force evaluation (a cheap screen, as in :func:`extrude_edge_cells`);
-    ``exclude``: cells not to touch this step. Returns a list of
-    ``(cell, area, n_vertices_deleted, absorber)``."""
+    row stays with ``cell_n = 0`` and mode bulk, as for extrusion. Where the mesh already has
+    a pinch vertex the traced loops depend on which cell holds a boundary edge, so the boundary
+    loops are compared before and after and an absorption that changes them is undone.
+    ``areas``: the cells' areas from the last force evaluation (a cheap screen, as in
+    :func:`extrude_edge_cells`); ``exclude``: cells not to remove this step (they may still
+    absorb a neighbour). Returns a list of ``(cell, area, n_vertices_deleted, absorber)``."""
     if areas is not None and areas.shape[0] == st.cell_n.shape[0]:
         if not np.any((st.cell_n > 0) & (areas < 2.0 * A_min)):
             return []
     A, P, _, _ = cell_geometry(st.cells, st.cell_n, st.x, st.y)
     cand = [int(i) for i in np.flatnonzero((st.cell_n > 0) & (A < A_min)) if int(i) not in exclude]
     out = []
+    before = None
     taken = set()  # cells changed this step: an absorber is not absorbed in the same pass
     for c in sorted(cand, key=lambda i: (A[i], i)):
         if c in taken:
@@ -619,6 +633,12 @@ def absorb_small_cells(st, A_min, areas=None, exclude=()):
                     and not polygon_is_simple(px, py)):
                 continue
             st.ensure_capacity(0, max_cell_growth=n)
+            if before is None:
+                before = boundary(st)
+            touched = np.concatenate([loop, kept])
+            saved = (st.cells[c].copy(), st.cells[j].copy(), int(st.cell_n[j]), int(st.mode[c]),
+                     st.vc[touched].copy(), st.vcn[touched].copy(), st.alive[inner].copy(),
+                     st.bound[inner].copy(), st.node[inner].copy())
             st.cells[j, :] = -1
             st.cells[j, :new.size] = new
             st.cell_n[j] = new.size
@@ -634,6 +654,14 @@ def absorb_small_cells(st, A_min, areas=None, exclude=()):
             st.node[inner] = -1
             for v in inner:
                 _vc_remove(st.vc, st.vcn, v, j)
+            after = boundary(st)
+            if not _same_loops(before, after):
+                st.cells[c], st.cells[j], st.cell_n[c], st.cell_n[j] = saved[0], saved[1], n, saved[2]
+                st.mode[c] = saved[3]
+                st.vc[touched], st.vcn[touched] = saved[4], saved[5]
+                st.alive[inner], st.bound[inner], st.node[inner] = saved[6], saved[7], saved[8]
+                continue
+            before = after
             taken.update((c, j))
             out.append((c, float(A[c]), int(inner.size), j))
             break
