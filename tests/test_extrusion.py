@@ -134,3 +134,26 @@ def test_absorption_that_would_retrace_the_loops_at_a_pinch_is_undone():
     np.testing.assert_array_equal(st.cells, cells)
     np.testing.assert_array_equal(st.vcn, vcn)
     assert sorted(topology.boundary(st)[4]) == [1, 2]
+
+
+def test_an_inverted_cell_is_reported_not_removed():
+    """A cell that went through zero area within one step (here: mirrored by hand) is not
+    extruded or absorbed; the next force evaluation stops the run naming the step, the cell,
+    its area and the advice."""
+    from woundheal import Params
+    from woundheal.simulation import SimulationError
+
+    sim = Simulation(Params(N=40, R=5.0, relax_time=2.0, t_max=1.0), seed=1)
+    st = sim.st
+    bs = topology.boundary(st)
+    interior = [i for i in range(st.n_cells) if st.cell_n[i] > 0 and not bs[0][i, :st.cell_n[i]].any()]
+    c = interior[0]
+    v = st.cells[c, :st.cell_n[c]]
+    cx, cy = st.x[v].mean(), st.y[v].mean()
+    # shrink towards the centroid and mirror: a small cell of negative area
+    st.x[v] = cx - 0.05 * (st.x[v] - cx)
+    assert topology.absorb_small_cells(st, 2.0) == []
+    assert topology.extrude_edge_cells(st, bs, 2.0) == []
+    with pytest.raises(SimulationError, match=r"step 0 \(t = 0\.00 min, seed 1\): cell \d+ inverted "
+                                              r"\(area -[0-9.e-]+ um\^2\).*reduce dt"):
+        sim.step()

@@ -101,9 +101,10 @@ class Params:
     L_max: float = _f(1.5, "um", 0.2, 20.0, "subdivide edges longer than this", spec="A08")
     L_min: float = _f(0.5, "um", 0.05, 10.0, "merge edges shorter than this (2-valent vertices)", spec="A08")
     extrude_area: float = _f(0.02, "A0", 0.0, 0.5,
-                             "a cell on the free outer boundary (no wound edge) whose signed area "
-                             "falls below this fraction of A0 leaves the tissue (edge extrusion, "
-                             "logged); 0 = never: the cell inverts and stops the run",
+                             "a cell whose signed area falls below this fraction of A0 is removed "
+                             "(logged): extruded from the free outer boundary, or absorbed by the "
+                             "neighbour with the longest shared junction; 0 = never: the cell "
+                             "inverts and stops the run",
                              spec="docs/model.md (no T2 in the paper)")
     # --- numerics ---
     dt: float = _f(3.6, "s", 1e-4, 360.0, "time step of kinetics, topology and mechanics")

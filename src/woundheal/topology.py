@@ -95,15 +95,19 @@ def _new_vertex(x, y, alive, vid, bound, node, l0, bond_fx, bond_fy, n_vert, nex
 
 @njit(cache=True)
 def subdivide_edges(cells, cell_n, vc, vcn, x, y, alive, vid, bound, node, l0, bond_fx, bond_fy,
-                    n_vert, next_vid, L_max, L_seg, edge_flag, max_new):
+                    n_vert, next_vid, L_max, L_seg, edge_flag, max_new, new_flag):
     """Split every edge longer than ``L_max`` at its midpoint (new vertex unbound, A23), and
     every wound edge that forms a whole wound segment on its own and is longer than ``L_seg``
-    (A08: keep an interior vertex on each wound segment). Returns (n_vert, next_vid, n_split)."""
+    (A08: keep an interior vertex on each wound segment). ``new_flag[q]`` receives the
+    boundary flag (0 interior, 1 wound, 2 outer) of the edge that the q-th new vertex split,
+    which is that vertex's own flag. Returns (n_vert, next_vid, n_split)."""
+    n_vert0 = n_vert
     nc = cell_n.shape[0]
     # collect first (u, v) pairs: the loops shift as we insert
     cu = np.empty(max_new, np.int64)
     cv = np.empty(max_new, np.int64)
     ci = np.empty(max_new, np.int64)
+    cf = np.empty(max_new, np.int8)
     m = 0
     for i in range(nc):
         n = cell_n[i]
@@ -125,6 +129,7 @@ def subdivide_edges(cells, cell_n, vc, vcn, x, y, alive, vid, bound, node, l0, b
                 cu[m] = u
                 cv[m] = v
                 ci[m] = i
+                cf[m] = fl
                 m += 1
     for s in range(m):
         u = cu[s]
@@ -140,6 +145,7 @@ def subdivide_edges(cells, cell_n, vc, vcn, x, y, alive, vid, bound, node, l0, b
             continue
         w = _new_vertex(x, y, alive, vid, bound, node, l0, bond_fx, bond_fy, n_vert, next_vid,
                         0.5 * (x[u] + x[v]), 0.5 * (y[u] + y[v]))
+        new_flag[n_vert - n_vert0] = cf[s]
         n_vert += 1
         next_vid += 1
         _insert_at(cells, cell_n, i, ki + 1, w)
@@ -431,8 +437,8 @@ def boundary(st, min_loop_area=1.0):
 def refine(st, L_max, L_min, L_star, bs=None, return_boundary=False):
     """Edge refinement (step 2 of Section 3.13): subdivide, then merge. Returns (n_split,
     n_merged), and with ``return_boundary`` also the boundary structure of the refined mesh
-    (the one built after the splits when nothing was merged or renumbered since, else a new
-    one; ``bs`` itself when nothing changed)."""
+    (``bs`` itself when nothing changed; rebuilt once otherwise, and after a compaction, which
+    renumbers the vertices)."""
     if bs is None:
         bs = boundary(st)
     edge_flag, v_flag = bs[0], bs[1]
@@ -441,19 +447,26 @@ def refine(st, L_max, L_min, L_star, bs=None, return_boundary=False):
     st.ensure_capacity(n_edges, max_cell_growth=0)
     # the widest loop may grow by one vertex per edge split in it; make room generously
     st.ensure_capacity(0, max_cell_growth=8)
+    n0 = st.n_vert
+    new_flag = np.zeros(n_edges, np.int8)
     st.n_vert, st.next_vid, n_split = subdivide_edges(
         st.cells, st.cell_n, st.vc, st.vcn, st.x, st.y, st.alive, st.vid, st.bound, st.node, st.l0,
-        st.bond_fx, st.bond_fy, st.n_vert, st.next_vid, L_max, L_seg, edge_flag, n_edges)
+        st.bond_fx, st.bond_fy, st.n_vert, st.next_vid, L_max, L_seg, edge_flag, n_edges, new_flag)
     if n_split:
-        bs = boundary(st)
+        if v_flag.shape[0] == n0:
+            # a split changes no loop's membership, only adds vertices to it: extend the vertex
+            # flags instead of tracing the boundary again
+            v_flag = np.concatenate([v_flag, new_flag[:st.n_vert - n0]])
+        else:
+            v_flag = boundary(st)[1]
     n_merged = merge_vertices(st.cells, st.cell_n, st.vc, st.vcn, st.x, st.y, st.alive, st.bound,
-                              st.node, st.n_vert, L_min, L_star, L_seg, bs[1])
+                              st.node, st.n_vert, L_min, L_star, L_seg, v_flag)
     compacted = st.n_vert > 1.5 * max(1, int(st.alive[:st.n_vert].sum())) + 64
     if compacted:
         st.compact()
     if not return_boundary:
         return n_split, n_merged
-    if n_merged or compacted:
+    if n_split or n_merged or compacted:
         bs = boundary(st)
     return n_split, n_merged, bs
 
@@ -494,7 +507,8 @@ def extrude_edge_cells(st, bs, A_min, areas=None):
         if not np.any((st.cell_n > 0) & (areas < 2.0 * A_min)):
             return []
     A, _, _, _ = cell_geometry(st.cells, st.cell_n, st.x, st.y)
-    cand = np.flatnonzero((st.cell_n > 0) & (A < A_min))
+    # an inverted cell (A <= 0) is left for the force evaluation to report, not removed
+    cand = np.flatnonzero((st.cell_n > 0) & (A < A_min) & (A > 0.0))
     if cand.size == 0:
         return []
     edge_flag = bs[0]
@@ -590,7 +604,10 @@ def absorb_small_cells(st, A_min, areas=None, exclude=()):
         if not np.any((st.cell_n > 0) & (areas < 2.0 * A_min)):
             return []
     A, P, _, _ = cell_geometry(st.cells, st.cell_n, st.x, st.y)
-    cand = [int(i) for i in np.flatnonzero((st.cell_n > 0) & (A < A_min)) if int(i) not in exclude]
+    # an inverted cell (A <= 0: it went through zero within one step) is left for the force
+    # evaluation to report as an error, not hidden in a neighbour
+    cand = [int(i) for i in np.flatnonzero((st.cell_n > 0) & (A < A_min) & (A > 0.0))
+            if int(i) not in exclude]
     out = []
     before = None
     taken = set()  # cells changed this step: an absorber is not absorbed in the same pass
