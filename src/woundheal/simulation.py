@@ -225,7 +225,7 @@ class Simulation:
                     self.extrusion_events.append((st.t * 60.0, c, a, nv, -1))
                 bs = topology.boundary(st)
             # what extrusion cannot remove (interior and wound cells, pinches) is absorbed
-            absd = topology.absorb_small_cells(st, ip["A_extrude"], self._last_areas)
+            absd = topology.absorb_small_cells(st, ip["A_extrude"], self._last_areas, bs=bs)
             if absd:
                 for (c, a, nv, j) in absd:
                     self.extrusion_events.append((st.t * 60.0, c, a, nv, j))

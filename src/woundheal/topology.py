@@ -489,6 +489,19 @@ def t1_step(st, L_star, mode, K, A0, Gamma, gamma, gamma_ps, bs=None, max_events
     return ev_u[:n], ev_v[:n], ev_k[:n], ev_c[:n]
 
 
+def _removal_candidates(st, A_min, areas=None):
+    """Cells with a loop and a signed area in (0, ``A_min``) um^2, and the areas of all cells
+    (None when the screen finds nothing). ``areas``: the areas from the last force evaluation,
+    a cheap screen (a cell changes area by a small fraction of ``A_min`` per step). An inverted
+    cell (A <= 0: it went through zero within one step) is no candidate: the force evaluation
+    reports it as an error rather than a removal hiding it."""
+    if areas is not None and areas.shape[0] == st.cell_n.shape[0]:
+        if not np.any((st.cell_n > 0) & (areas < 2.0 * A_min)):
+            return None, np.zeros(0, np.int64)
+    A, _, _, _ = cell_geometry(st.cells, st.cell_n, st.x, st.y)
+    return A, np.flatnonzero((st.cell_n > 0) & (A < A_min) & (A > 0.0))
+
+
 def extrude_edge_cells(st, bs, A_min, areas=None):
     """Edge extrusion: remove every cell that lies on the free outer boundary, has no wound edge
     and whose signed area is below ``A_min`` (um^2). The paper's model has no T2 rule; without
@@ -503,12 +516,7 @@ def extrude_edge_cells(st, bs, A_min, areas=None):
     before). ``areas``: the cells' areas from the last force evaluation (a cheap screen: a
     cell changes area by a small fraction of ``A_min`` per step); the candidates' areas are
     recomputed. Returns a list of ``(cell, area, n_vertices_deleted, neighbours)``."""
-    if areas is not None and areas.shape[0] == st.cell_n.shape[0]:
-        if not np.any((st.cell_n > 0) & (areas < 2.0 * A_min)):
-            return []
-    A, _, _, _ = cell_geometry(st.cells, st.cell_n, st.x, st.y)
-    # an inverted cell (A <= 0) is left for the force evaluation to report, not removed
-    cand = np.flatnonzero((st.cell_n > 0) & (A < A_min) & (A > 0.0))
+    A, cand = _removal_candidates(st, A_min, areas)
     if cand.size == 0:
         return []
     edge_flag = bs[0]
@@ -582,7 +590,7 @@ def _same_loops(a, b):
     return True
 
 
-def absorb_small_cells(st, A_min, areas=None, exclude=()):
+def absorb_small_cells(st, A_min, areas=None, exclude=(), bs=None):
     """Cell absorption, the interior counterpart of :func:`extrude_edge_cells`: a cell whose
     signed area is below ``A_min`` (um^2) and that edge extrusion did not remove (interior,
     on the wound, or its extrusion would pinch the boundary) is merged into the neighbour with
@@ -599,17 +607,12 @@ def absorb_small_cells(st, A_min, areas=None, exclude=()):
     loops are compared before and after and an absorption that changes them is undone.
     ``areas``: the cells' areas from the last force evaluation (a cheap screen, as in
     :func:`extrude_edge_cells`); ``exclude``: cells not to remove this step (they may still
-    absorb a neighbour). Returns a list of ``(cell, area, n_vertices_deleted, absorber)``."""
-    if areas is not None and areas.shape[0] == st.cell_n.shape[0]:
-        if not np.any((st.cell_n > 0) & (areas < 2.0 * A_min)):
-            return []
-    A, P, _, _ = cell_geometry(st.cells, st.cell_n, st.x, st.y)
-    # an inverted cell (A <= 0: it went through zero within one step) is left for the force
-    # evaluation to report as an error, not hidden in a neighbour
-    cand = [int(i) for i in np.flatnonzero((st.cell_n > 0) & (A < A_min) & (A > 0.0))
-            if int(i) not in exclude]
+    absorb a neighbour); ``bs``: the current boundary structure, if the caller has it.
+    Returns a list of ``(cell, area, n_vertices_deleted, absorber)``."""
+    A, cand = _removal_candidates(st, A_min, areas)
+    cand = [int(i) for i in cand if int(i) not in exclude]
     out = []
-    before = None
+    before = bs
     taken = set()  # cells changed this step: an absorber is not absorbed in the same pass
     for c in sorted(cand, key=lambda i: (A[i], i)):
         if c in taken:
@@ -633,7 +636,7 @@ def absorb_small_cells(st, A_min, areas=None, exclude=()):
             inner = loop[(s + np.arange(1, m)) % n]
             if inner.size and np.any(st.vcn[inner] != 2):
                 continue
-            a, b = int(loop[s]), int(loop[(s + m) % n])
+            b = int(loop[(s + m) % n])
             rest = loop[(s + m + np.arange(n - m + 1)) % n]  # b ... a along c, the far side
             nj = int(st.cell_n[j])
             lj = st.cells[j, :nj]
