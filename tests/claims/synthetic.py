@@ -38,6 +38,8 @@ def _tc(p, flip):
     if not p["t1"]:
         t = T_MAX * (0.5 if flip else 1.5)
     t *= (1 + 0.02 * (p["k_off"] < 25)) * (1 - 0.0003 * (p["gamma_ps"] - 300)) * (1 - 0.02 * (p["f_p"] - 2))
+    if p["N"] < 100:   # S14 A: smaller tissues close faster, plateau from N = 100 (C07); rho: no effect (C08)
+        t *= 0.8 if not flip else 1.3
     if flip and p["k_off"] != 25.0:
         t *= 1 + 0.002 * p["k_off"]
     return t
@@ -50,6 +52,10 @@ def _cell(p, rep, rng, flip):
     k = p["k_p"]
     tt = np.arange(0, T_MAX + DT / 2, DT)
     area = np.where(tt <= tcap, np.exp(-np.log(100) * (tt / t_c) ** 1.5), np.nan)
+    if k >= 1000 and not flip:
+        # C25: a purse-string wound whose area falls linearly, so R_eff = R sqrt(1 - t/t_c) speeds
+        # up as it shrinks (the reversed world keeps the curve above, which slows down)
+        area = np.where(tt <= tcap, np.clip(1 - 0.99 * tt / t_c, 0, None), np.nan)
     if k == 0:
         cov = np.zeros_like(tt)
     elif k >= 1000 or k < 0:
@@ -127,7 +133,7 @@ def _cell(p, rep, rng, flip):
 
 
 DEFAULT = dict(k_p=4.0, R=15.0, AR=1.0, E_s=4.0, p0=3.6, v0=10.0, t1=True, k_off=25.0, gamma_ps=300.0, f_p=2.0,
-               flower_eps=0.0, adhesion="constant")
+               flower_eps=0.0, adhesion="constant", N=150.0, rho=0.6)
 
 
 def make_sweep(figure, sweep, grid: dict, n_rep=5, flip=False, seed=0, t_max=T_MAX):
@@ -198,6 +204,8 @@ def paper_world(flip=False, n_rep=5):
         "s10": dict(AF=make_sweep("s10", "AF", {"t1": [True, False]}, seed=15, **kw)),
     }
     d["s13"] = dict(AC=make_sweep("s13", "AC", {"mode": modes3}, seed=16, **kw))
+    d["s14"] = dict(A=make_sweep("s14", "A", {"N": [50.0, 100.0, 150.0, 200.0]}, seed=17, **kw),
+                    B=make_sweep("s14", "B", {"rho": [0.2, 0.6, 1.2]}, seed=18, **kw))
     speeds = np.array([15.0, 14.0, 16.0]) if not flip else np.array([3.0, 3.1, 3.2])
     d["methods"] = {"single_cell": xr.Dataset(
         dict(single_cell_speed=("replicate", speeds), single_cell_speed_along=("replicate", speeds)),

@@ -97,13 +97,18 @@ def test_too_few_replicates_fails_c01():
 
 
 def test_censored_median_does_not_pass_c02():
-    """Most runs censored at t_max = 100 min: the median is only known to be >= 100."""
-    d = {"fig1": {"G": make_sweep("fig1", "G", {"k_p": [0.0, 4.0, 1000.0]}, seed=1)}}
-    g = d["fig1"]["G"]
-    g["closure_time_capped"][:] = 100.0
-    g["censored"][:] = 1
-    r = claims.evaluate_one("C02", d)
-    assert r.verdict == FAIL, r.statistic
+    """Every run censored: the median is only known to exceed t_max. With t_max = 130 min it lies
+    outside [45, 120] (a defined FAIL); with t_max = 100 min it could lie inside or outside, so the
+    part is NOT RUN, never a PASS."""
+    for t_max, want in ((130.0, FAIL), (100.0, NOT_RUN)):
+        d = {"fig1": {"G": make_sweep("fig1", "G", {"k_p": [0.0, 4.0, 1000.0]}, seed=1)}}
+        g = d["fig1"]["G"]
+        g["closure_time_capped"][:] = t_max
+        g["censored"][:] = 1
+        r = claims.evaluate_one("C02", d)
+        assert r.verdict == want, (t_max, r.statistic)
+        assert f"t_max = {t_max:g}" in r.statistic
+    assert "only known to exceed t_max" in r.note
 
 
 def test_deterministic(world):
@@ -181,6 +186,8 @@ def test_levels_whose_runs_all_failed_are_dropped_and_named():
             g[name] = g[name].where(~dead)
     d["s8"] = {"AB": a, "CD": c}
     r = claims.evaluate_one("C74", d)
-    assert r.verdict in (PASS, FAIL) and "v0 = 30 dropped" in r.note
+    # the planted effect (t_c falls with v0) still decides on the remaining levels
+    assert r.verdict == PASS and "v0 = 30 dropped" in r.note, (r.statistic, r.note)
+    assert "n = 15" in r.statistic      # 3 levels x 5 replicates: the failed level is not pooled
     r75 = claims.evaluate_one("C75", d)
     assert r75.verdict != NOT_RUN and "v0 = 30.0 (not scored)" in r75.statistic

@@ -95,6 +95,15 @@ def reps_all(da) -> np.ndarray:
     return np.asarray(da.values, dtype=float).ravel()
 
 
+def not_failed(ds) -> np.ndarray:
+    """Boolean mask (flattened like ``reps_all``) of the runs that did not fail with a model error:
+    per-replicate counts ("k of n replicates") are over these, failed runs being dropped and
+    counted in the note like everywhere else, while a NaN of a run that did not fail is undefined."""
+    if "failed" not in ds:
+        return np.ones(int(np.prod([ds.sizes[d] for d in ds.dims if d != "t"])), dtype=bool)
+    return ~(np.asarray(ds["failed"].values, dtype=float).ravel() == 1)
+
+
 def all_failed(ds) -> bool:
     """True when every replicate of the cell(s) is a failed run (a model error, ``failed`` = 1)."""
     if "failed" not in ds:
@@ -168,8 +177,10 @@ def trend_part(name, x, y, sign: int, alpha: float = ALPHA, required=True) -> Pa
         return Part(name, None, f"n = {int(ok_.sum())}", required=required,
                     why="(fewer than 3 values or one level: rho undefined)")
     if np.all(y[ok_] == y[ok_][0]):
-        return Part(name, False, f"constant {fmt(y[ok_][0])} over n = {int(ok_.sum())} (no trend; e.g. every "
-                    "run censored at t_max)", required=required)
+        # measured values that do not vary: there is no trend (a defined FAIL). Closure times that are
+        # constant because every run was censored never get here: tc_trend_part makes them NOT RUN.
+        return Part(name, False, f"constant {fmt(y[ok_][0])} over n = {int(ok_.sum())} (no trend)",
+                    required=required)
     rho, p = spearman(x, y)
     ok = bool(np.sign(rho) == sign and p < alpha)
     return Part(name, ok, f"rho = {fmt(rho)}, p = {fmt(p)}, n = {len(x)}", p=p, required=required)
@@ -237,7 +248,18 @@ def argmin_parts(ds, over: str, label: str, key: str, required=True) -> tuple[li
             parts.append(Part(f"{label} = {v}", None, f"every run failed at k_p = {', '.join(map(str, dead))}",
                               required=False, why="(model errors: column not scored)"))
             continue
-        r = argmin_intermediate(col, key=(key, over, v))
+        cens = censored_part(f"{label} = {v}", col, what="the argmin over k_p", required=required)
+        if cens is not None:
+            parts.append(cens)
+            oks.append(None)
+            continue
+        try:
+            r = argmin_intermediate(col, key=(key, over, v))
+        except NotRun as e:
+            # one column without the data must not hide a FAIL of the others (they are still scored)
+            parts.append(Part(f"{label} = {v}", None, required=required, why=f"({e})"))
+            oks.append(None)
+            continue
         parts.append(Part(f"{label} = {v}", r["ok"], r["text"], p=r["p"], required=required))
         oks.append(r["ok"])
     return parts, oks
@@ -298,3 +320,115 @@ def t_max_of(ds) -> float:
 def censored_windows_note(ds) -> str:
     """:func:`censor_note`, adding that the t_c windows of censored runs are fractions of t_end."""
     return join_notes(censor_note(ds), "windows of censored runs are fractions of t_end" if tc(ds)[1] else "")
+
+
+# ============================================================================ undefined parts
+# The verdict rule (docs/claims.md, "How a check works"): a sub-test whose statistic is undefined
+# because every run it compares was censored (or because a grid has one value) is NOT RUN with the
+# reason. It never passes by default (an insensitivity or non-inferiority claim is not supported by
+# runs that never closed) and never fails by default (a tie at t_max is not evidence of "no trend").
+def censored_counts(*cells) -> tuple[int, int]:
+    """(censored, runs) over the runs of ``cells`` that did not fail (failed runs are dropped)."""
+    n_c = n = 0
+    for ds in cells:
+        v, c, _ = tc(ds)
+        n += len(v)
+        n_c += c
+    return n_c, n
+
+
+def all_censored(*cells) -> bool:
+    """True when no run of ``cells`` closed: every run that did not fail is censored at t_max (and
+    there is at least one), so their closure times are all tied at the cap and say nothing."""
+    n_c, n = censored_counts(*cells)
+    return n > 0 and n_c == n
+
+
+def censored_why(*cells, what: str = "the statistic") -> str:
+    """The reason text of :func:`censored_part`."""
+    n_c, n = censored_counts(*cells)
+    tm = max((t_max_of(c) for c in cells), default=float("nan"))
+    return (f"(every run censored: {n_c} of {n} runs did not close by t_max = {fmt(tm)} min, so {what} "
+            "of their closure times is undefined)")
+
+
+def censored_part(name, *cells, what: str = "the statistic", required=True, text: str = "") -> Part | None:
+    """The NOT RUN part for a sub-test on the closure times of ``cells`` when every run of them is
+    censored (see the rule above); None when at least one run closed (then censored runs count as
+    t_max, spec A32, and the sub-test is evaluated)."""
+    if all_censored(*cells):
+        return Part(name, None, text, required=required, why=censored_why(*cells, what=what))
+    return None
+
+
+def tc_trend_part(name, ds, dim: str, sign: int, transform_x=None, required=True) -> Part:
+    """:func:`trend_part` of the closure times of ``ds`` pooled over ``dim``; NOT RUN when every run
+    is censored (rho undefined: all t_c tied at t_max). ``transform_x``: e.g. the duty ratio of
+    k_off (C45)."""
+    cells = [sel(ds, **{dim: x}) for x in dim_values(ds, dim)]
+    cells = [c for c in cells if not all_failed(c)]
+    cens = censored_part(name, *cells, what="rho", required=required)
+    if cens is not None:
+        return cens
+    x, y = pairs(ds, dim, TC)
+    if transform_x is not None:
+        x = transform_x(x)
+    return trend_part(name, x, y, sign, required=required)
+
+
+def tc_mw_part(name, a, b, label=("a", "b"), required=True) -> Part:
+    """:func:`mw_part` t_c(a) < t_c(b) on two cells; NOT RUN when no run of either closed (both
+    samples tied at t_max). With one side closed the test is defined: censored runs count as t_max."""
+    cens = censored_part(name, a, b, what="the comparison", required=required)
+    if cens is not None:
+        return cens
+    return mw_part(name, tc(a)[0], tc(b)[0], label=label, required=required)
+
+
+def combine(oks) -> bool | None:
+    """One verdict from several sub-results: False if any is False (a defined failure is never
+    hidden by an undefined neighbour), else None if any is None, else True."""
+    oks = list(oks)
+    if any(o is False for o in oks):
+        return False
+    if any(o is None for o in oks):
+        return None
+    return True
+
+
+def k_of_n(oks, k: int, of: int) -> tuple[bool | None, str]:
+    """The spec's "at least k of ``of``" (levels or replicates) over ``oks`` (True/False/None per
+    item; None = undefined there). The number needed is :func:`frac_needed` of *all* items, so an
+    undefined item neither shrinks n nor the number needed: PASS when the defined passes suffice,
+    FAIL when they cannot suffice even if every undefined item passed, else undefined (None).
+    Returns (ok, text)."""
+    oks = list(oks)
+    need = frac_needed(len(oks), k, of)
+    yes = sum(o is True for o in oks)
+    und = sum(o is None for o in oks)
+    ok = True if yes >= need else (False if yes + und < need else None)
+    return ok, f"{yes} of {len(oks)} (need {need}" + (f"; {und} undefined" if und else "") + ")"
+
+
+def guarded(name, fn, required=True) -> Part:
+    """``fn()`` (a Part), or an n/a Part with the reason when it raises :class:`NotRun`, so that one
+    sub-test without data does not turn the other, defined sub-tests' FAIL into NOT RUN."""
+    try:
+        return fn()
+    except NotRun as e:
+        return Part(name, None, required=required, why=f"({e})")
+
+
+def m_fastest(cell) -> bool | None:
+    """Mean t_c(M) < t_c(C) and < t_c(PS) with one-sided MW p < 0.05 each (C44, C56, C82); each
+    comparison is undefined when no run of its two modes closed, and a defined failing comparison
+    decides (:func:`combine`)."""
+    res = []
+    for other in ("C", "PS"):
+        a, b = mode_sel(cell, "M"), mode_sel(cell, other)
+        if all_censored(a, b):
+            res.append(None)
+            continue
+        x, y = tc(a)[0], tc(b)[0]
+        res.append(bool(np.mean(x) < np.mean(y) and mw_less(x, y) < ALPHA))
+    return combine(res)

@@ -4,22 +4,25 @@ from __future__ import annotations
 import numpy as np
 
 from ._core import NotRun, Outcome, Part, check, fmt
-from ._data import (ALPHA, censor_note, dim_values, mode_sel, mw_part, reps, sel, spearman, tc,
-                    trend_part, var, MODE_KP, t_max_of, frac_needed)
+from ._data import (ALPHA, all_censored, censor_note, censored_part, combine, dim_values, mode_sel, reps, sel,
+                    spearman, tc, tc_mw_part, trend_part, var, t_max_of, frac_needed)
 
 
-def _series(ds, name):
-    """(t, values[replicate, t]) of a ``ts_*`` series of one grid cell."""
-    da = var(ds, name).transpose("replicate", "t")
+def _series(ds, name, allow_nan=False):
+    """(t, values[replicate, t]) of a ``ts_*`` series of one grid cell. ``allow_nan``: a cell whose
+    series is all NaN is returned as is (the caller names it) instead of raising NotRun, so one grid
+    cell without data does not stop the other cells' sub-tests."""
+    da = (ds[name] if allow_nan and name in ds else var(ds, name)).transpose("replicate", "t")
     return da["t"].values.astype(float), np.asarray(da.values, dtype=float)
 
 
 @check("C01", "one-sided MW t_c(4) < t_c(0) and t_c(4) < t_c(1000), p < 0.05 each; >= 5 replicates per mode")
 def c01(s):
     g = s.sweep("fig1", "G")
-    m, c, ps = (tc(mode_sel(g, k))[0] for k in ("M", "C", "PS"))
-    parts = [mw_part("t_c(M) < t_c(C)", m, c, label=("M", "C")),
-             mw_part("t_c(M) < t_c(PS)", m, ps, label=("M", "PS"))]
+    cm, cc, cp = (mode_sel(g, k) for k in ("M", "C", "PS"))
+    m, c, ps = (tc(x)[0] for x in (cm, cc, cp))
+    parts = [tc_mw_part("t_c(M) < t_c(C)", cm, cc, label=("M", "C")),
+             tc_mw_part("t_c(M) < t_c(PS)", cm, cp, label=("M", "PS"))]
     if min(len(m), len(c), len(ps)) < 5:
         parts.append(Part("replicates", False, f"n = {len(m)}/{len(c)}/{len(ps)} < 5"))
     return Outcome(parts, n=f"{len(m)}/{len(c)}/{len(ps)}", note=censor_note(g))
@@ -32,9 +35,15 @@ def c02(s):
     v, cens, _ = tc(g)
     med = float(np.median(v)) if len(v) else float("nan")
     tmax = t_max_of(g)
-    # with half or more of the runs censored the median is only known to be >= t_max
-    parts = [Part("median t_c", bool(45 <= med <= 120 and 2 * cens < len(v)),
-                  f"{fmt(med)} min ({cens} of {len(v)} censored at t_max = {fmt(tmax)})")]
+    # with half or more of the runs censored the median is only known to be >= t_max: outside
+    # [45, 120] when t_max >= 120 (a defined FAIL), undefined when the cap is lower
+    txt = f"{fmt(med)} min ({cens} of {len(v)} censored at t_max = {fmt(tmax)})"
+    if len(v) and 2 * cens >= len(v):
+        ok = False if tmax >= 120 else None
+    else:
+        ok = bool(45 <= med <= 120)
+    parts = [Part("median t_c", ok, txt, why="(half or more of the runs censored below 120 min: the median "
+                  "is only known to exceed t_max)")]
     t, a = _series(g, "ts_area_fraction")
     j = int(np.abs(t - 42.0).argmin())
     if abs(t[j] - 42.0) > 1.0:
@@ -44,7 +53,8 @@ def c02(s):
         open_ = np.where(np.isfinite(a[:, j]), a[:, j] > 0.01, False)
         frac = float(np.mean(open_)) if len(open_) else float("nan")
         parts.append(Part("open at 42 min", bool(frac >= 0.8), f"{fmt(frac)} of replicates"))
-    parts.append(Part("median t_c >= 55 min", bool(med >= 55), fmt(med), required=False))
+    parts.append(Part("median t_c >= 55 min", bool(med >= 55) if ok is not None else None, fmt(med),
+                      required=False, why="(median undefined)"))
     return Outcome(parts, n=str(len(v)), note=censor_note(g))
 
 
@@ -67,6 +77,7 @@ def c03(s):
               "(dips <= 0.05) up to 0.9 t_c for 0 < k_p < 1000")
 def c04(s):
     g = s.sweep("fig1", "G_inset")
+    var(g, "ts_purse_string_fraction")   # NotRun when the whole sweep lacks the series
     kps = [float(k) for k in dim_values(g, "k_p")]
     parts = []
     if 0.0 in kps:
@@ -82,42 +93,53 @@ def c04(s):
         parts.append(Part("k_p = 1000: coverage >= 0.95", bool(mn >= 0.95), f"min over t >= 0.6 min = {fmt(mn)}"))
     else:
         parts.append(Part("k_p = 1000: coverage >= 0.95", None, why="k_p = 1000 not in the grid"))
-    if len(kps) >= 2:
-        for tt in (5.0, 10.0, 20.0, 30.0, 40.0):
-            xs, ys = [], []
-            for k in kps:
-                t, cov = _series(sel(g, k_p=k), "ts_purse_string_fraction")
-                j = int(np.abs(t - tt).argmin())
-                if abs(t[j] - tt) <= 0.31:
-                    y = cov[:, j]
-                    y = y[np.isfinite(y)]
-                    xs += [k] * len(y)
-                    ys += list(y)
-            if not ys:
-                parts.append(Part(f"rho at {tt:g} min", None, why="no run reaches this time"))
-            else:
-                parts.append(trend_part(f"rho at {tt:g} min", xs, ys, +1))
-    mono = []
+    for tt in (5.0, 10.0, 20.0, 30.0, 40.0):
+        name = f"rho at {tt:g} min"
+        if len(kps) < 2:
+            # one k_p value: rho is undefined (a part, not silently left out)
+            parts.append(Part(name, None, why=f"(k_p grid has {len(kps)} value: rho undefined)"))
+            continue
+        xs, ys = [], []
+        for k in kps:
+            t, cov = _series(sel(g, k_p=k), "ts_purse_string_fraction", allow_nan=True)
+            j = int(np.abs(t - tt).argmin())
+            if abs(t[j] - tt) <= 0.31:
+                # NaN = the run had already closed (no wound edge, no coverage): not a sample
+                y = cov[:, j]
+                y = y[np.isfinite(y)]
+                xs += [k] * len(y)
+                ys += list(y)
+        if not ys:
+            parts.append(Part(name, None, why="(no run reaches this time)"))
+        else:
+            parts.append(trend_part(name, xs, ys, +1))
+    # every intermediate k_p is scored; one without a usable series (every run failed, or fewer than
+    # 2 frames before 0.9 t_c with every replicate's coverage defined) is named, not skipped: it
+    # leaves the part undefined unless another k_p already dips too far
+    mono, unusable = [], []
     for k in kps:
         if not 0 < k < 1000:
             continue
         cell = sel(g, k_p=k)
         v, _, _ = tc(cell)
-        t, cov = _series(cell, "ts_purse_string_fraction")
+        t, cov = _series(cell, "ts_purse_string_fraction", allow_nan=True)
         if not len(v):
+            unusable.append(f"k_p={fmt(k)} (no run)")
             continue
         mean = np.nanmean(cov, axis=0)
         m = (t <= 0.9 * float(np.min(v))) & np.all(np.isfinite(cov), axis=0)
         if m.sum() < 2:
+            unusable.append(f"k_p={fmt(k)} (< 2 frames)")
             continue
         dip = float(np.max(np.maximum.accumulate(mean[m]) - mean[m]))
         mono.append((k, dip))
-    if mono:
-        worst = max(d for _, d in mono)
-        parts.append(Part("non-decreasing", bool(worst <= 0.05),
-                          "largest dip " + ", ".join(f"k_p={fmt(k)}: {fmt(d)}" for k, d in mono)))
-    else:
-        parts.append(Part("non-decreasing", None, why="no intermediate k_p with a usable series"))
+    oks = [d <= 0.05 for _, d in mono] + [None] * len(unusable)
+    txt = ("largest dip " + ", ".join(f"k_p={fmt(k)}: {fmt(d)}" for k, d in mono)) if mono else ""
+    if unusable:
+        txt = (txt + "; " if txt else "") + "no usable series at " + ", ".join(unusable)
+    parts.append(Part("non-decreasing", combine(oks) if oks else None, txt,
+                      why="(an intermediate k_p has no usable coverage series)" if oks
+                      else "(no intermediate k_p in the grid)"))
     return Outcome(parts, n=f"{len(kps)} k_p x {g.sizes.get('replicate', 0)} replicates")
 
 
@@ -194,11 +216,19 @@ def c07(s):
     for n in (50.0, 100.0, 150.0):
         if n not in ns:
             raise NotRun(f"N = {n:g} not in the grid ({ns})")
-    parts = [mw_part("t_c(50) < t_c(100)", tc(sel(g, N=50))[0], tc(sel(g, N=100))[0], label=("50", "100"))]
+    parts = [tc_mw_part("t_c(50) < t_c(100)", sel(g, N=50), sel(g, N=100), label=("50", "100"))]
     ref = float(np.mean(tc(sel(g, N=150))[0]))
-    devs = {n: abs(float(np.mean(tc(sel(g, N=n))[0])) - ref) / ref for n in (100.0, 125.0, 200.0, 250.0) if n in ns}
-    parts.append(Part("plateau", bool(all(d <= 0.10 for d in devs.values())) if devs else None,
-                      ", ".join(f"N={n:g}: {fmt(d)}" for n, d in devs.items()), why="no N >= 100 besides 150"))
+    devs, oks = {}, []
+    for n in (100.0, 125.0, 200.0, 250.0):
+        if n not in ns:
+            continue
+        devs[n] = abs(float(np.mean(tc(sel(g, N=n))[0])) - ref) / ref
+        # a deviation of 0 between two cells that never closed is no plateau: undefined
+        oks.append(None if all_censored(sel(g, N=n), sel(g, N=150)) else bool(devs[n] <= 0.10))
+    parts.append(Part("plateau", combine(oks) if oks else None,
+                      ", ".join(f"N={n:g}: {fmt(d)}" for n, d in devs.items()),
+                      why="(no N >= 100 besides 150)" if not oks else
+                      "(every run at some N and at N = 150 censored: their deviation is undefined)"))
     return Outcome(parts, note=censor_note(g))
 
 
@@ -217,9 +247,14 @@ def c08(s):
         xs += [r] * len(v)
         ys += list(v)
     rho, p = spearman(xs, ys)
-    parts = [Part("spread", bool(spread <= 0.20), fmt(spread)),
-             Part("rho", bool(not (p < ALPHA) or abs(rho) < 0.4) if np.isfinite(rho) else True,
-                  f"rho = {fmt(rho)}, p = {fmt(p)}")]
+    cells = [sel(g, rho=r) for r in rh]
+    # an insensitivity claim is not supported by runs that never closed: a spread of 0 and an
+    # undefined rho from runs all tied at t_max are NOT RUN, never a PASS
+    parts = [censored_part("spread", *cells, what="the spread", text=fmt(spread))
+             or Part("spread", bool(spread <= 0.20), fmt(spread)),
+             censored_part("rho", *cells, what="rho", text=f"rho = {fmt(rho)}, p = {fmt(p)}")
+             or Part("rho", bool(not (p < ALPHA) or abs(rho) < 0.4) if np.isfinite(rho) else None,
+                     f"rho = {fmt(rho)}, p = {fmt(p)}", p=p, why="(rho undefined: fewer than 3 runs or t_c constant)")]
     return Outcome(parts, n=str(len(xs)), note=censor_note(g))
 
 

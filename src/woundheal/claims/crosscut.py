@@ -4,8 +4,8 @@ from __future__ import annotations
 import numpy as np
 
 from ._core import FAIL, NOT_RUN, PASS, VARIANT_SEP, NotRun, Outcome, Part, check, fmt
-from ._data import (TC, argmin_intermediate, constant, dim_values, mode_sel, mw_less, pairs, reps, sel, spearman,
-                    tc, trend_part, var, ALPHA)
+from ._data import (TC, all_censored, argmin_intermediate, censored_why, constant, dim_values, m_fastest, mode_sel,
+                    reps, sel, spearman, tc_trend_part, var, ALPHA)
 
 
 @check("C81", "every run of every S11 sweep pooled (one point per run): Spearman rho(<SE>, t_c) < 0, p < 0.001; "
@@ -13,9 +13,10 @@ from ._data import (TC, argmin_intermediate, constant, dim_values, mode_sel, mw_
 def c81(s):
     if "s11" not in s.data:
         raise NotRun("s11 not built (no results/s11/summary.nc)")
-    seen, xs, ys, per = set(), [], [], []
+    seen, xs, ys, per, grids = set(), [], [], [], []
     for name in [n for n in s.data["s11"] if VARIANT_SEP not in n]:
         g = s.sweep("s11", name)
+        grids.append(g)
         if "run_id" not in g:
             raise NotRun(f"s11/{name} has no run_id")
         t = var(g, TC)
@@ -36,9 +37,12 @@ def c81(s):
         r_, p_ = spearman(sx, sy)
         per.append(f"{name}: {fmt(r_)}")
     rho, p = spearman(xs, ys)
-    return Outcome([Part("pooled rho < 0, p < 0.001", bool(rho < 0 and p < 0.001) if np.isfinite(rho) else (False if constant(ys) else None),
-                         f"rho = {fmt(rho)}, p = {fmt(p)}" + (" (t_c constant: no relation)" if constant(ys) else ""),
-                         p=p, why="(rho undefined)"),
+    dead = bool(grids) and all_censored(*grids)
+    flat = constant(ys) and not dead
+    return Outcome([Part("pooled rho < 0, p < 0.001",
+                         None if dead else (bool(rho < 0 and p < 0.001) if np.isfinite(rho) else (False if flat else None)),
+                         f"rho = {fmt(rho)}, p = {fmt(p)}" + (" (t_c constant: no relation)" if flat else ""),
+                         p=p, why=censored_why(*grids, what="rho") if dead else "(rho undefined)"),
                     Part("per sweep", True, "; ".join(per), required=False)],
                    n=f"{len(xs)} distinct runs", note="runs shared by several sweeps counted once (by run id and replicate)")
 
@@ -59,8 +63,13 @@ def _cells(s):
         for v in vals:
             if where is not None and not where(v):
                 continue
+            col_ = sel(g, **{over: v})
+            if all_censored(col_):
+                # no run of the column closed: its argmin is a tie at t_max, not a failing cell
+                missing.append(f"{label} {over}={v}: every run censored")
+                continue
             try:
-                r = argmin_intermediate(sel(g, **{over: v}), key=("C82", label, v))
+                r = argmin_intermediate(col_, key=("C82", label, v))
                 out.append((f"{label} {over}={v}", r["ok"]))
             except NotRun as e:
                 missing.append(f"{label} {over}={v}: {e}")
@@ -74,18 +83,22 @@ def _cells(s):
     try:
         g = s.sweep("fig2", "E")
         for e in dim_values(g, "flower_eps"):
-            c = sel(g, flower_eps=e)
-            m, cr, ps = (tc(mode_sel(c, k))[0] for k in ("M", "C", "PS"))
-            out.append((f"C56 eps={e}", bool(mw_less(m, cr) < ALPHA and mw_less(m, ps) < ALPHA)))
+            ok = m_fastest(sel(g, flower_eps=e))
+            if ok is None:
+                missing.append(f"C56 eps={e}: every run censored")
+            else:
+                out.append((f"C56 eps={e}", ok))
     except NotRun as e:
         missing.append(f"C56: {e}")
     try:
         g = s.sweep("s4", "BC")
         for ad in dim_values(g, "adhesion"):
             for es in dim_values(g, "E_s"):
-                c = sel(sel(g, adhesion=ad), E_s=es)
-                m, cr, ps = (tc(mode_sel(c, k))[0] for k in ("M", "C", "PS"))
-                out.append((f"C44 {ad} E_s={es}", bool(mw_less(m, cr) < ALPHA and mw_less(m, ps) < ALPHA)))
+                ok = m_fastest(sel(sel(g, adhesion=ad), E_s=es))
+                if ok is None:
+                    missing.append(f"C44 {ad} E_s={es}: every run censored")
+                else:
+                    out.append((f"C44 {ad} E_s={es}", ok))
     except NotRun as e:
         missing.append(f"C44: {e}")
     return out, missing
@@ -115,7 +128,7 @@ def c83(s):
         g = s.sweep("s2", sweep)
         if len(dim_values(g, key)) < 2:
             raise NotRun(f"{key} grid has one value")
-        parts.append(trend_part(key, *pairs(g, key, TC), -1))
+        parts.append(tc_trend_part(key, g, key, -1))
     return Outcome(parts)
 
 

@@ -5,9 +5,9 @@ import numpy as np
 from scipy import stats
 
 from ._core import NotRun, Outcome, Part, check, fmt
-from ._data import (ALPHA, TC, argmin_parts, censor_note, constant, dim_values, frac_needed, mode_sel, mw_less,
-                    mw_part, need_levels, pairs, reps, rng, sel, spearman, tc, trend_part, var, failed_levels,
-                    join_notes, paired_part)
+from ._data import (ALPHA, TC, all_censored, argmin_parts, censor_note, censored_part, constant, dim_values,
+                    guarded, k_of_n, mode_sel, mw_less, mw_part, need_levels, pairs, reps, rng, sel, spearman, tc,
+                    tc_mw_part, tc_trend_part, trend_part, var, failed_levels, join_notes, paired_part)
 
 #: centres of the 24 theta bins of ``theta_density`` (deg), in storage order
 THETA_CENTRES = np.sort(np.where(np.arange(24) * 15.0 > 180.0, np.arange(24) * 15.0 - 360.0, np.arange(24) * 15.0))
@@ -81,9 +81,12 @@ def _rank(values):
 def c66(s):
     g = _cde(s)
     parts = [trend_part(f"p0 = {fmt(p0)}", *pairs(sel(g, p0=p0), "k_p", "guidance"), +1) for p0 in dim_values(g, "p0")]
-    d = sel(g, p0=3.6)
-    g0, g4, g1 = (reps(var(sel(d, k_p=k), "guidance")) for k in (0.0, 4.0, 1000.0))
-    parts += [mw_part("G(0) < G(4)", g0, g4, label=("0", "4")), mw_part("G(4) < G(1000)", g4, g1, label=("4", "1000"))]
+    def cmp(a, b):
+        d = sel(g, p0=3.6)
+        x, y = (reps(var(sel(d, k_p=k), "guidance")) for k in (a, b))
+        return mw_part(f"G({fmt(a)}) < G({fmt(b)})", x, y, label=(fmt(a), fmt(b)))
+
+    parts += [guarded("G(0) < G(4)", lambda: cmp(0.0, 4.0)), guarded("G(4) < G(1000)", lambda: cmp(4.0, 1000.0))]
     return Outcome(parts, note="Spearman on k_p values (rank-invariant, so the same as on a rank scale)")
 
 
@@ -133,10 +136,14 @@ def c70(s):
         t1 = [np.mean(reps(var(sel(c, k_p=k), "t1_rate"))) for k in kps]
         t = [np.mean(tc(sel(c, k_p=k))[0]) for k in kps]
         i, j = int(np.argmax(t1)), int(np.argmin(t))
-        oks.append(abs(i - j) <= 1)
-        txt.append(f"p0={fmt(p0)}: argmax T1 k_p={fmt(kps[i])}, argmin t_c k_p={fmt(kps[j])}")
-    need = frac_needed(len(levels), 5, 7)
-    return Outcome([Part("p0 values agreeing", bool(sum(oks) >= need), f"{sum(oks)} of {len(levels)} (need {need}); " + "; ".join(txt))],
+        # argmin t_c at a p0 where no run closed is a tie at t_max (the first k_p): undefined
+        dead = all_censored(c)
+        oks.append(None if dead else abs(i - j) <= 1)
+        txt.append(f"p0={fmt(p0)}: argmax T1 k_p={fmt(kps[i])}, argmin t_c k_p={fmt(kps[j])}"
+                   + (" (every run censored)" if dead else ""))
+    ok, count = k_of_n(oks, 5, 7)
+    return Outcome([Part("p0 values agreeing", ok, f"{count}; " + "; ".join(txt),
+                         why="(p0 values with every run censored could decide)")],
                    note=("with 3 k_p values every pair is within one grid step except 0 vs 1000; " if len(kps) <= 3 else "")
                    + censor_note(g))
 
@@ -146,7 +153,7 @@ def c71(s):
     g = _cde(s)
     parts, _ = argmin_parts(g, "p0", "p0", "C71")
     if len(dim_values(g, "p0")) >= 2:
-        parts += [trend_part(f"rho(t_c, p0) k_p = {fmt(k)}", *pairs(sel(g, k_p=k), "p0", TC), -1) for k in dim_values(g, "k_p")]
+        parts += [tc_trend_part(f"rho(t_c, p0) k_p = {fmt(k)}", sel(g, k_p=k), "p0", -1) for k in dim_values(g, "k_p")]
     else:
         parts.append(Part("rho(t_c, p0)", None, why="(one p0 value)"))
     return Outcome(parts, note=censor_note(g))
@@ -158,7 +165,7 @@ def c72(s):
     p0s = [float(p) for p in dim_values(g, "p0")]
     if 4.6 not in p0s or 2.6 not in p0s:
         raise NotRun(f"needs p0 = 2.6 and 4.6 (grid {p0s})")
-    return Outcome([mw_part("t_c(4.6) < t_c(2.6)", tc(sel(g, p0=4.6))[0], tc(sel(g, p0=2.6))[0], label=("4.6", "2.6"))],
+    return Outcome([tc_mw_part("t_c(4.6) < t_c(2.6)", sel(g, p0=4.6), sel(g, p0=2.6), label=("4.6", "2.6"))],
                    note=censor_note(g))
 
 
@@ -191,9 +198,9 @@ def c74(s):
     parts = []
     a = s.sweep("s8", "AB")
     need_levels(dim_values(a, "v0"), 2, "v0")
-    parts += [trend_part(f"A k_p = {fmt(k)}", *pairs(sel(a, k_p=k), "v0", TC), -1) for k in dim_values(a, "k_p")]
+    parts += [tc_trend_part(f"A k_p = {fmt(k)}", sel(a, k_p=k), "v0", -1) for k in dim_values(a, "k_p")]
     c = s.sweep("s8", "CD")
-    parts += [trend_part(f"C p0 = {fmt(p)}", *pairs(sel(c, p0=p), "v0", TC), -1) for p in dim_values(c, "p0")]
+    parts += [tc_trend_part(f"C p0 = {fmt(p)}", sel(c, p0=p), "v0", -1) for p in dim_values(c, "p0")]
     dropped = sorted({fmt(v) for k in dim_values(a, "k_p") for v in failed_levels(sel(a, k_p=k), "v0")}
                      | {fmt(v) for p in dim_values(c, "p0") for v in failed_levels(sel(c, p0=p), "v0")})
     return Outcome(parts, note=join_notes(censor_note(a), f"v0 = {', '.join(dropped)} dropped where every run "
@@ -218,7 +225,8 @@ def c76(s):
         r, p = spearman(e, t)
         if len(t) < 3:
             raise NotRun(f"s8/{name} has {len(t)} grid cell(s)")
-        parts.append(Part(f"S8 {name}", bool(r < 0) if np.isfinite(r) else (False if constant(t) else None),
+        parts.append(censored_part(f"S8 {name}", g, what="rho") or
+                     Part(f"S8 {name}", bool(r < 0) if np.isfinite(r) else (False if constant(t) else None),
                           f"rho = {fmt(r)}, p = {fmt(p)}, n = {len(t)}", why="(rho undefined)"))
     return Outcome(parts)
 
@@ -263,8 +271,8 @@ def c78(s):
 @check("C79", "t_c with T1 off > with T1 on, one-sided MW p < 0.05; censored runs count as T_max")
 def c79(s):
     g = s.sweep("s10", "AF")
-    on, off = tc(sel(g, t1=True))[0], tc(sel(g, t1=False))[0]
-    return Outcome([mw_part("t_c(on) < t_c(off)", on, off, label=("on", "off"))], note=censor_note(g))
+    return Outcome([tc_mw_part("t_c(on) < t_c(off)", sel(g, t1=True), sel(g, t1=False), label=("on", "off"))],
+                   note=censor_note(g))
 
 
 @check("C80", "descriptive: substrate strain energy and focal-adhesion energy over time, T1 on vs off")

@@ -6,7 +6,7 @@ from scipy import stats
 
 from ..observables.summary import N_OPPOSITE_BINS, N_PROFILE_BINS
 from ._core import NotRun, Outcome, Part, check, fmt
-from ._data import (ALPHA, censor_note, censored_windows_note, frac_needed, join_notes, mode_sel, mw_part,
+from ._data import (ALPHA, censor_note, censored_windows_note, join_notes, k_of_n, mode_sel, mw_part, not_failed,
                     paired_part, reps, reps_all, spearman, var)
 
 
@@ -70,24 +70,24 @@ def c15(s):
     return Outcome(parts, n=str(g.sizes.get("replicate", 0)), note=censored_windows_note(g))
 
 
-def _share(x, need_frac=(4, 5)):
-    x = np.asarray(x, bool)
-    need = frac_needed(len(x), *need_frac)
-    return int(x.sum()), len(x), need
-
-
 @check("C16", "k_p = 4: mean edge T_r > 0 over [0, 0.15] t_c and < 0 over [0.6, 0.95] t_c, both in >= 4 of 5 "
               "replicates; (soft) sign change while coverage in [0.3, 0.95]")
 def c16(s):
     g = s.sweep("fig1", "CF")
-    e, l = reps(var(g, "edge_traction_r_early")), reps(var(g, "edge_traction_r_late"))
-    k1, n1, need = _share(e > 0)
-    k2, n2, _ = _share(l < 0)
-    parts = [Part("early T_r > 0", bool(k1 >= need), f"{k1} of {n1} (need {need}); mean {fmt(np.mean(e))} Pa"),
-             Part("late T_r < 0", bool(k2 >= need), f"{k2} of {n2} (need {need}); mean {fmt(np.mean(l))} Pa"),
+    # the spec: *both* signs in the same replicate, in >= 4 of 5 replicates. Replicates stay aligned
+    # (NaN kept); a replicate with either window undefined counts as undefined, so it neither
+    # shrinks n nor the number needed (k_of_n)
+    live = not_failed(g)
+    e, l = reps_all(var(g, "edge_traction_r_early"))[live], reps_all(var(g, "edge_traction_r_late"))[live]
+    both = [None if not (np.isfinite(a) and np.isfinite(b)) else bool(a > 0 and b < 0) for a, b in zip(e, l)]
+    ok, txt = k_of_n(both, 4, 5)
+    parts = [Part("early T_r > 0 and late T_r < 0", ok,
+                  f"{txt} replicates; early > 0 in {int(np.sum(e > 0))}, late < 0 in {int(np.sum(l < 0))}; "
+                  f"mean early {fmt(np.nanmean(e))}, late {fmt(np.nanmean(l))} Pa",
+                  why="(undefined windows could decide)"),
              Part("sign change at coverage 0.3-0.95", None, required=False,
                   why="(edge T_r(t) series not in the summaries)")]
-    return Outcome(parts, n=str(n1), note=censored_windows_note(g))
+    return Outcome(parts, n=str(len(e)), note=censored_windows_note(g))
 
 
 @check("C17", "k_p = 0: edge T_r > 0 in >= 90 % of frames; mean T_r 10-30 um from the edge < 0 over time")
@@ -110,13 +110,16 @@ def c18(s):
     neg = 1.0 - pf
     parts = [Part("edge T_r < 0 in >= 90 % of frames", bool(np.mean(neg) >= 0.9),
                   f"mean fraction {fmt(np.mean(neg))} (min {fmt(np.min(neg))})")]
-    rho = np.asarray(var(g, "edge_traction_area_rho").values, float).ravel()
-    p = np.asarray(var(g, "edge_traction_area_p").values, float).ravel()
-    ok = np.isfinite(rho)
-    sig = (rho[ok] < 0) & (p[ok] < ALPHA)
-    k, n, need = _share(sig)
-    parts.append(Part("rho(A, |T_r|) < 0", bool(k >= need), f"{k} of {n} replicates significant (need {need}); "
-                      f"rho = {', '.join(fmt(r) for r in rho[ok])}", p=float(np.max(p[ok])) if ok.any() else np.nan))
+    live = not_failed(g)
+    rho = reps_all(var(g, "edge_traction_area_rho"))[live]
+    p = reps_all(g["edge_traction_area_p"])[live]
+    ok = np.isfinite(rho) & np.isfinite(p)
+    # a replicate whose rho is undefined (too few frames) is undefined, not dropped from n
+    sig = [bool(r < 0 and q < ALPHA) if f else None for r, q, f in zip(rho, p, ok)]
+    k_ok, txt = k_of_n(sig, 4, 5)
+    parts.append(Part("rho(A, |T_r|) < 0", k_ok, f"{txt} replicates significant; "
+                      f"rho = {', '.join(fmt(r) for r in rho)}", p=float(np.max(p[ok])) if ok.any() else np.nan,
+                      why="(undefined replicates could decide)"))
     return Outcome(parts, n=str(len(pf)), note="fraction of frames with T_r <= 0 (1 - positive fraction); the "
                    "Spearman test is per replicate, required in >= 4 of 5 (the spec does not say how to pool)")
 
@@ -155,16 +158,20 @@ def c20(s):
               "p < 0.05) and in >= 4 of 5 replicates")
 def c21(s):
     g = mode_sel(s.sweep("s3", "AE"), "M")
-    c = np.asarray(var(g, "psi_below45_crawling").values, float).ravel()
-    ps = np.asarray(var(g, "psi_below45_purse_string").values, float).ravel()
+    live = not_failed(g)
+    c = reps_all(var(g, "psi_below45_crawling"))[live]
+    ps = reps_all(var(g, "psi_below45_purse_string"))[live]
     ok = np.isfinite(c) & np.isfinite(ps)
     d = (1 - ps[ok]) - (1 - c[ok])   # tangential fraction, PS minus crawling
-    k, n, need = _share(d > 0)
+    n = len(d)
+    # replicates without both fractions are undefined in the 4-of-5 count (n and need are over all)
+    k_ok, txt = k_of_n([bool(x) if f else None for x, f in zip((1 - ps) - (1 - c) > 0, ok)], 4, 5)
     if n >= 2 and np.any(d != 0):
         p = float(stats.wilcoxon(d, alternative="greater").pvalue)
     else:
         p = float("nan")
-    parts = [Part("direction in replicates", bool(k >= need), f"{k} of {n} (need {need}); mean difference {fmt(np.mean(d))}"),
+    parts = [Part("direction in replicates", k_ok, f"{txt}; mean difference {fmt(np.mean(d) if n else np.nan)}",
+                  why="(undefined replicates could decide)"),
              Part("paired test", bool(p < ALPHA) if np.isfinite(p) else None, f"Wilcoxon p = {fmt(p)}", p=p,
                   why="(too few replicates)")]
     return Outcome(parts, n=str(n), note="paired one-sided Wilcoxon over replicates in place of the pooled "
@@ -206,23 +213,31 @@ def c25(s):
     g = mode_sel(s.sweep("fig1", "G"), "PS")
     da = var(g, "ts_area_fraction").transpose("replicate", "t")
     t = da["t"].values.astype(float)
-    a0 = reps(var(g, "initial_wound_area"))
-    xs, ys = [], []
+    # aligned with the rows of the series (NaN kept): replicate i's A(t)/A0 times its own A0 (um^2)
+    a0 = reps_all(var(g, "initial_wound_area"))
+    xs, ys, no_a0 = [], [], 0
     for i, row in enumerate(np.asarray(da.values, float)):
         m = np.isfinite(row) & (row >= 0.05)
         if m.sum() < 7:
             continue
-        r = np.sqrt(row[m] * (a0[i] if i < len(a0) else 1.0) / np.pi)
+        if i >= len(a0) or not (np.isfinite(a0[i]) and a0[i] > 0):
+            # without A0 the radius would be in units of sqrt(A0) and pooled with um: skipped, counted
+            no_a0 += 1
+            continue
+        r = np.sqrt(row[m] * a0[i] / np.pi)
         dr = np.gradient(r, t[m]) * 60.0
         dr = np.convolve(np.pad(dr, 2, mode="edge"), np.ones(5) / 5, mode="valid")
         xs += list(r)
         ys += list(-dr)
     if not xs:
-        raise NotRun("no PS replicate with a usable A(t)")
+        raise NotRun("no PS replicate with a usable A(t)" + (f" and an initial wound area ({no_a0} without)"
+                                                              if no_a0 else ""))
     rho, p = spearman(xs, ys)
-    return Outcome([Part("rho(R_eff, speed) < 0", bool(rho < 0 and p < ALPHA), f"rho = {fmt(rho)}, p = {fmt(p)}", p=p)],
-                   n=f"{len(xs)} samples", note="A(t) resampled every 0.6 min (summary series), frames pooled over "
-                   "replicates; " + censor_note(g))
+    return Outcome([Part("rho(R_eff, speed) < 0", bool(rho < 0 and p < ALPHA) if np.isfinite(rho) else None,
+                         f"rho = {fmt(rho)}, p = {fmt(p)}", p=p, why="(rho undefined)")],
+                   n=f"{len(xs)} samples", note=join_notes(
+                       "A(t) resampled every 0.6 min (summary series), frames pooled over replicates",
+                       f"{no_a0} replicate(s) without initial_wound_area skipped" if no_a0 else "", censor_note(g)))
 
 
 @check("C26", "per mode: correlation length xi (first zero of C_vv from its peak) in [34, 90] um")
@@ -259,10 +274,12 @@ def c27(s):
         mn = float(np.nanmin(mean))
         parts.append(Part(f"{m}: min C_vv < -0.05", bool(mn < -0.05), f"{fmt(mn)} (replicate mean over {int(rows.sum())})"))
         if m == "PS":
-            per = np.nanmin(c[rows], axis=1)
-            k, n, need = _share(per < -0.05)
-            parts.append(Part("PS: per replicate", bool(k >= need), f"{k} of {n} (need {need}); minima "
-                              + ", ".join(fmt(x, 2) for x in per)))
+            # over every run that did not fail: one without any finite C_vv bin is undefined, not dropped
+            live = not_failed(cell)
+            per = np.array([np.nanmin(row) if np.isfinite(row).any() else np.nan for row in c[live]])
+            k_ok, txt = k_of_n([bool(x < -0.05) if np.isfinite(x) else None for x in per], 4, 5)
+            parts.append(Part("PS: per replicate", k_ok, f"{txt}; minima " + ", ".join(fmt(x, 2) for x in per),
+                              why="(undefined replicates could decide)"))
     return Outcome(parts, n=str(g.sizes.get("replicate", 0)),
                    note=join_notes("C_vv bins with fewer than 20 pairs are dropped; R = the run's wound radius",
                                    censor_note(g)))

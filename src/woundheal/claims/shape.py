@@ -2,10 +2,12 @@
 from __future__ import annotations
 
 import numpy as np
+from scipy import stats
 
 from ._core import NotRun, Outcome, Part, check, fmt
-from ._data import (ALPHA, TC, argmin_parts, censor_note, constant, dim_values, mode_sel, mw_less, mw_part,
-                    need_levels, pairs, reps, rng, sel, spearman, tc, trend_part, var)
+from ._data import (ALPHA, TC, all_censored, argmin_parts, censor_note, censored_part, constant,
+                    dim_values, m_fastest, mode_sel, mw_less, mw_part, need_levels, pairs, reps, rng, sel, spearman, tc,
+                    tc_mw_part, tc_trend_part, trend_part, var)
 from ..observables.summary import VN_KAPPA_STATS
 
 
@@ -18,7 +20,7 @@ def _cell_means(g, over, name=TC):
 def c46(s):
     g = s.sweep("fig2", "AB")
     need_levels(dim_values(g, "R"), 2, "R")
-    parts = [trend_part(f"k_p = {fmt(k)}", *pairs(sel(g, k_p=k), "R", TC), +1) for k in dim_values(g, "k_p")]
+    parts = [tc_trend_part(f"k_p = {fmt(k)}", sel(g, k_p=k), "R", +1) for k in dim_values(g, "k_p")]
     return Outcome(parts, note=censor_note(g))
 
 
@@ -31,6 +33,12 @@ def c47(s):
     m = _cell_means(g, "R")
     kps = np.array([float(k) for k in dim_values(g, "k_p")])
     kstar = kps[np.nanargmin(m.values, axis=1)]
+    # k_p*(R) of an R at which no run closed is a tie at t_max (the first k_p by default): undefined
+    dead = [r for r in rs if all_censored(sel(g, R=r))]
+    if dead:
+        return Outcome([Part("k_p* falls with R", None, f"k_p*(R) = {', '.join(f'{fmt(r)}: {fmt(k)}' for r, k in zip(rs, kstar))}",
+                             why=f"(every run censored at R = {', '.join(fmt(r) for r in dead)}: k_p* undefined there)")],
+                       note=censor_note(g))
     rho, p = spearman(rs, kstar)
     viol = int(np.sum(np.diff(kstar) > 0))
     alt = viol <= 1 and kstar[-1] < kstar[0]
@@ -46,10 +54,23 @@ def c48(s):
     need_levels(rs, 2, "R")
     m = _cell_means(g, "R").values
     sens = (np.nanmax(m, 1) - np.nanmin(m, 1)) / np.nanmin(m, 1)
-    rho, _ = spearman(rs, sens)
-    ok = bool(sens[-1] > sens[0] and (not np.isfinite(rho) or rho > 0))
-    return Outcome([Part("Sens rises with R", ok, f"Sens = {', '.join(f'{fmt(r)}: {fmt(x)}' for r, x in zip(rs, sens))}; rho = {fmt(rho)}")],
-                   note="rho is undefined for 2 R values; then only Sens(R_max) > Sens(R_min) is scored; " + censor_note(g))
+    # Sens(R) of an R at which no run closed is 0 by the tie at t_max: undefined, never scored
+    dead = np.array([all_censored(sel(g, R=r)) for r in rs])
+    sens = np.where(dead, np.nan, sens)
+    txt = f"Sens = {', '.join(f'{fmt(r)}: {fmt(x)}' for r, x in zip(rs, sens))}"
+    why = f"(every run censored at R = {', '.join(fmt(r) for r, d in zip(rs, dead) if d)}: Sens undefined there)"
+    ends = Part("Sens(R_max) > Sens(R_min)", None if np.isnan(sens[[0, -1]]).any() else bool(sens[-1] > sens[0]), txt,
+                why=why)
+    # rho needs every level; with 2 R values Spearman's rho is the sign of the difference (no p is
+    # asked for), so it is computed directly rather than left undefined
+    if dead.any():
+        rp = Part("rho(R, Sens) > 0", None, why=why)
+    elif constant(sens):
+        rp = Part("rho(R, Sens) > 0", False, "Sens constant over R (no rise)")
+    else:
+        rho = float(stats.spearmanr(rs, sens).statistic)
+        rp = Part("rho(R, Sens) > 0", bool(rho > 0), f"rho = {fmt(rho)}")
+    return Outcome([ends, rp], note=censor_note(g))
 
 
 @check("C49", "\"argmin intermediate\" at R in {20, 25, 30}")
@@ -90,7 +111,7 @@ def c50(s):
 def c51(s):
     g = s.sweep("fig2", "CD")
     need_levels(dim_values(g, "AR"), 2, "AR")
-    parts = [trend_part(f"k_p = {fmt(k)}", *pairs(sel(g, k_p=k), "AR", TC), -1) for k in dim_values(g, "k_p")]
+    parts = [tc_trend_part(f"k_p = {fmt(k)}", sel(g, k_p=k), "AR", -1) for k in dim_values(g, "k_p")]
     return Outcome(parts, note=censor_note(g))
 
 
@@ -103,9 +124,12 @@ def c52(s):
     m = _cell_means(g, "AR").values
     k0 = [float(k) for k in dim_values(g, "k_p")].index(0.0)
     gain = (m[:, k0] - np.nanmin(m, 1)) / m[:, k0]
+    # g = 0 at an AR where no run closed is a tie at t_max: undefined
+    gain = np.where([all_censored(sel(g, AR=a)) for a in ars], np.nan, gain)
     if len(ars) >= 2 and float(ars[0]) == 1.0:
-        parts.append(Part("g(AR_max) < g(1)", bool(gain[-1] < gain[0]),
-                          ", ".join(f"AR={a}: {fmt(x)}" for a, x in zip(ars, gain))))
+        parts.append(Part("g(AR_max) < g(1)", None if np.isnan(gain[[0, -1]]).any() else bool(gain[-1] < gain[0]),
+                          ", ".join(f"AR={a}: {fmt(x)}" for a, x in zip(ars, gain)),
+                          why="(every run censored at AR = 1 or AR_max: g undefined)"))
     else:
         parts.append(Part("g(AR_max) < g(1)", None, why="(needs AR = 1 and a larger AR)"))
     return Outcome(parts, note=censor_note(g))
@@ -121,7 +145,8 @@ def c53(s):
         r, _ = spearman(e[i], t[i])
         prod = e[i] * t[i]
         cv = float(np.std(prod) / np.mean(prod))
-        parts.append(Part(f"AR = {a}", bool(r < 0) if np.isfinite(r) else (False if constant(t[i]) else None),
+        parts.append(censored_part(f"AR = {a}", sel(g, AR=a), what="rho") or
+                     Part(f"AR = {a}", bool(r < 0) if np.isfinite(r) else (False if constant(t[i]) else None),
                           f"rho = {fmt(r)}" + (" (t_c constant)" if constant(t[i]) else ""), why="(rho undefined)"))
         parts.append(Part(f"AR = {a} CV(<SE> t_c) <= 0.3", bool(cv <= 0.3), fmt(cv), required=False))
     return Outcome(parts, note=censor_note(g))
@@ -134,7 +159,8 @@ def c54(s):
     if 4.0 not in ars or 1.0 not in ars:
         raise NotRun(f"needs AR = 1 and 4 (grid {ars})")
     r = float(np.mean(tc(sel(g, AR=4.0))[0]) / np.mean(tc(sel(g, AR=1.0))[0]))
-    return Outcome([Part("t_c ratio", bool(0.3 <= r <= 0.75), fmt(r)),
+    return Outcome([censored_part("t_c ratio", sel(g, AR=4.0), sel(g, AR=1.0), what="the ratio", text=fmt(r))
+                    or Part("t_c ratio", bool(0.3 <= r <= 0.75), fmt(r)),
                     Part("AR_w(t) grows", None, why="(wound aspect-ratio series not in the summaries)")],
                    note=censor_note(g))
 
@@ -148,7 +174,7 @@ def c55(s):
         raise NotRun(f"needs AR = 1 and 4 (grid {ars})")
     return Outcome([Part("tip speeds", None, why="(per-vertex v_n by polar angle not in the summaries)"),
                     Part("AR_w(t) decreases", None, why="(wound aspect-ratio series not in the summaries)"),
-                    mw_part("t_c(AR 4) < t_c(AR 1)", tc(sel(g, AR=4.0))[0], tc(sel(g, AR=1.0))[0], label=("AR4", "AR1"))],
+                    tc_mw_part("t_c(AR 4) < t_c(AR 1)", sel(g, AR=4.0), sel(g, AR=1.0), label=("AR4", "AR1"))],
                    note=censor_note(g))
 
 
@@ -165,9 +191,9 @@ def c56(s):
         c = sel(g, flower_eps=e)
         m, cr, ps = (tc(mode_sel(c, k))[0] for k in ("M", "C", "PS"))
         p1, p2 = mw_less(m, cr), mw_less(m, ps)
-        parts.append(Part(f"eps = {e}", bool(np.mean(m) < np.mean(cr) and np.mean(m) < np.mean(ps) and p1 < ALPHA and p2 < ALPHA),
+        parts.append(Part(f"eps = {e}", m_fastest(c),
                           f"M {fmt(np.mean(m))}, C {fmt(np.mean(cr))}, PS {fmt(np.mean(ps))} min; p {fmt(p1)}/{fmt(p2)}",
-                          p=max(p1, p2)))
+                          p=max(p1, p2), why="(every run of M and of a compared mode censored: the comparison is undefined)"))
     return Outcome(parts, n=f"{g.sizes.get('replicate', 0)} per cell", note=censor_note(g))
 
 
@@ -177,15 +203,16 @@ def c57(s):
     parts = []
     for e in eps:
         c = sel(g, flower_eps=e)
-        cs, m = tc(mode_sel(c, "CS"))[0], tc(mode_sel(c, "M"))[0]
+        ccs, cm = mode_sel(c, "CS"), mode_sel(c, "M")
+        cs, m = tc(ccs)[0], tc(cm)[0]
         sem = float(np.std(m, ddof=1) / np.sqrt(len(m))) if len(m) > 1 else np.nan
         p = mw_less(m, cs)
-        cens = tc(mode_sel(c, "CS"))[1] + tc(mode_sel(c, "M"))[1]
-        vacuous = cens == len(cs) + len(m)   # nothing closed: "at least as fast" says nothing
-        parts.append(Part(f"eps = {e}", None if vacuous else bool(np.mean(cs) <= np.mean(m) + sem),
-                          f"CS {fmt(np.mean(cs))} vs M {fmt(np.mean(m))} + SEM {fmt(sem)} min",
-                          why="(every CS and M run censored at t_max: nothing to compare)"))
-        parts.append(Part(f"eps = {e} MW CS > M not significant", bool(not (p < ALPHA)), f"p = {fmt(p)}", required=False))
+        txt = f"CS {fmt(np.mean(cs))} vs M {fmt(np.mean(m))} + SEM {fmt(sem)} min"
+        # nothing closed: "at least as fast" says nothing (the shared censoring rule)
+        parts.append(censored_part(f"eps = {e}", ccs, cm, what="the comparison", text=txt)
+                     or Part(f"eps = {e}", bool(np.mean(cs) <= np.mean(m) + sem), txt))
+        parts.append(censored_part(f"eps = {e} MW CS > M not significant", ccs, cm, what="the MW test", required=False)
+                     or Part(f"eps = {e} MW CS > M not significant", bool(not (p < ALPHA)), f"p = {fmt(p)}", required=False))
     return Outcome(parts, note="CS at the configured kappa* (config modes.CS), not yet the S7 Fig B argmin; " + censor_note(g))
 
 
@@ -298,13 +325,15 @@ def c61(s):
     need_levels(ks, 3, "kappa_star")
     means = np.array([np.mean(tc(sel(g, kappa_star=k))[0]) for k in ks])
     i = int(np.argmin(means))
-    parts = [Part("interior minimum", bool(0 < i < len(ks) - 1), f"argmin kappa* = {ks[i]} (means {', '.join(fmt(m) for m in means)})")]
+    txt = f"argmin kappa* = {ks[i]} (means {', '.join(fmt(m) for m in means)})"
+    parts = [censored_part("interior minimum", g, what="the argmin", text=txt)
+             or Part("interior minimum", bool(0 < i < len(ks) - 1), txt)]
     gm = s.sweep("s7", "B_modes")
     m = tc(mode_sel(gm, "M"))[0]
     sem = float(np.std(m, ddof=1) / np.sqrt(len(m))) if len(m) > 1 else np.nan
-    vacuous = tc(g)[1] == tc(g)[0].size and tc(mode_sel(gm, "M"))[1] == len(m)
-    parts.append(Part("t_c(opt) <= t_c(M) + SEM", None if vacuous else bool(means[i] <= np.mean(m) + sem),
-                      f"{fmt(means[i])} vs {fmt(np.mean(m))} + {fmt(sem)}", why="(every run censored: nothing to compare)"))
+    txt = f"{fmt(means[i])} vs {fmt(np.mean(m))} + {fmt(sem)}"
+    parts.append(censored_part("t_c(opt) <= t_c(M) + SEM", g, mode_sel(gm, "M"), what="the comparison", text=txt)
+                 or Part("t_c(opt) <= t_c(M) + SEM", bool(means[i] <= np.mean(m) + sem), txt))
     parts.append(Part("extremes vs pure modes", True, f"t_c(kappa*_min) = {fmt(means[0])} vs PS {fmt(np.mean(tc(mode_sel(gm, 'PS'))[0]))}; "
                       f"t_c(kappa*_max) = {fmt(means[-1])} vs C {fmt(np.mean(tc(mode_sel(gm, 'C'))[0]))}", required=False))
     return Outcome(parts, note=censor_note(g))
