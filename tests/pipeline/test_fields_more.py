@@ -251,6 +251,12 @@ def test_figure_fields_and_render(trajs, tmp_path, config, figure):
 def test_new_figures_without_fields_say_so(config, tmp_path, figure):
     from .test_figures import synthetic_summary
 
+    from .test_figures import placeholders
+
     summ = synthetic_summary(dict(config, scale="quick"), figure, with_values=False)
-    pipeline.render_figure(figure, summ, tmp_path / "x.png", dpi=40, fields={})
-    assert (tmp_path / "x.png").exists()
+    fig = pipeline.render_figure(figure, summ, tmp_path / "x.png", dpi=40, fields={})
+    # the trajectory panels say which fields are missing (not an empty or crashed panel)
+    sweep = FIGURE_POINTS[figure][0]
+    texts = placeholders(fig)
+    assert any(f"fields {sweep}/" in t and "not built" in t for t in texts), texts
+    assert (tmp_path / "x.png").stat().st_size > 1_000

@@ -52,15 +52,37 @@ def test_figure_renders(quick, figure, tmp_path):
         assert pdf.stat().st_size > 1_000
 
 
+def placeholders(fig) -> list[str]:
+    """The texts of the panels drawn as "not available" (figures._common.unavailable)."""
+    return [t.get_text() for ax in fig.axes for t in ax.texts if "not available" in t.get_text()]
+
+
 def test_paper_scale_heat_maps_render(config, tmp_path):
-    pipeline.render_figure("fig4", synthetic_summary(config, "fig4"), tmp_path / "fig4.png", dpi=60)
+    """Fig 4 C-E at the paper's grid: three heat maps of 7 p0 x 8 k_p cells (P0S x KP), drawn."""
+    fig = pipeline.render_figure("fig4", synthetic_summary(config, "fig4"), tmp_path / "fig4.png", dpi=60)
+    shapes = [im.get_array().shape for ax in fig.axes for im in ax.images]
+    assert shapes == [(7, 8)] * 3
+    assert (tmp_path / "fig4.png").stat().st_size > 5_000
 
 
-@pytest.mark.parametrize("figure", ["fig1", "fig3", "s4", "s11"])
+#: what a placeholder says when the summary has no observables (one panel per figure at least)
+PLACEHOLDER_REASON = {"fig1": "fields CF/snapshots not built",
+                      "fig3": "'closure_time_capped' not in the summary",
+                      "s4": "'closure_time_capped' not in the summary",
+                      "s11": "no run with both values"}
+
+
+@pytest.mark.parametrize("figure", sorted(PLACEHOLDER_REASON))
 def test_figure_without_observables_draws_placeholders(quick, figure, tmp_path):
+    """Every panel without data is a "not available" placeholder that says why (no crash, no
+    empty axes drawn as if they were data)."""
     summ = synthetic_summary(quick, figure, with_values=False)
-    pipeline.render_figure(figure, summ, tmp_path / "x.png", dpi=40)
-    assert (tmp_path / "x.png").exists()
+    fig = pipeline.render_figure(figure, summ, tmp_path / "x.png", dpi=40)
+    texts = placeholders(fig)
+    assert texts, "no placeholder drawn"
+    assert all("not available:" in t and t.split("not available:", 1)[1].strip() for t in texts), texts
+    assert any(PLACEHOLDER_REASON[figure] in t for t in texts), texts
+    assert (tmp_path / "x.png").stat().st_size > 1_000
 
 
 def test_heatmap_star_marks_the_row_minimum():
