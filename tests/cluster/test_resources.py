@@ -49,12 +49,27 @@ def test_retry_doubles():
 
 
 def test_snakemake_callables():
-    runs = {"r0123456789": row()}
+    """The resource callables look the run up by the job's ``run_id`` wildcard and pass Snakemake's
+    attempt on: two runs of different cost get different requests, a retry doubles them, an unknown
+    run id is an error (not a default request), and the rules use them."""
+    from pathlib import Path
+
+    runs = {"rA": row(), "rB": row({"N": 250}, {"output_geometry": True, "output_substrate": True,
+                                                "substrate_every": 1})}
 
     class W:
-        run_id = "r0123456789"
+        def __init__(self, rid):
+            self.run_id = rid
 
-    assert cluster.simulate_mem(runs)(W, 1) == cluster.simulate_mem_mb(runs["r0123456789"])
-    assert cluster.simulate_runtime(runs, 5)(W, 2) == cluster.simulate_runtime_min(runs["r0123456789"], 5, 2)
-    assert cluster.summarize_mem(runs)(W, 1) == cluster.summarize_mem_mb(runs["r0123456789"])
-    assert cluster.summarize_runtime(runs)(W, 1) == cluster.summarize_runtime_min(runs["r0123456789"])
+    a, b = W("rA"), W("rB")
+    for fn in (cluster.simulate_mem(runs), cluster.simulate_runtime(runs, 5), cluster.summarize_mem(runs),
+               cluster.summarize_runtime(runs)):
+        assert fn(b, 1) > fn(a, 1) >= 2                    # the heavier run (N = 250, geometry, substrate)
+        assert fn(a, 2) >= 2 * fn(a, 1) - 100              # a retry asks for (about) twice as much
+        with pytest.raises(KeyError):
+            fn(W("r_not_in_the_table"), 1)
+    assert cluster.simulate_mem(runs)(b, 1) >= 1.3 * 1022   # covers the measured substrate-every-step job
+    rules = Path(__file__).resolve().parents[2] / "workflow" / "rules"
+    text = (rules / "simulate.smk").read_text() + (rules / "summarize.smk").read_text()
+    for name in ("simulate_mem(", "simulate_runtime(", "summarize_mem(", "summarize_runtime("):
+        assert f"cluster.{name}" in text, name

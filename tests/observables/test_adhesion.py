@@ -33,6 +33,16 @@ def test_bond_angles_window_and_exclusion(traj):
 
 
 def test_geometric_bond_angle_variant(traj):
+    """The A41 variant reads the bond's geometric vector (vertex minus its node's current position),
+    not the planted force directions (5 and 80 deg), on the frames with stored displacements only,
+    and refuses a run without them."""
     s = O.bond_angles(traj, geometric=True)
     assert s.attrs["geometric"] == 1 and s["psi"].size > 0
-    assert 0 <= s["psi"].min() and s["psi"].max() <= 90
+    psi, mode = s["psi"].values, s["mode"].values
+    force = O.bond_angles(traj)
+    assert not np.allclose(psi[mode == 1], 5.0, atol=1e-3) or not np.allclose(psi[mode == 2], 80.0, atol=1e-3)
+    sub_t = np.asarray(traj["substrate_time"].values, float)
+    assert set(np.unique(s["time"].values)) <= set(sub_t.tolist())
+    no_sub = traj.drop_vars([v for v in ("node_ux", "node_uy") if v in traj])
+    with pytest.raises(ValueError, match="substrate displacements"):
+        O.bond_angles(no_sub, geometric=True)

@@ -68,8 +68,15 @@ def test_purse_string_coverage(traj):
 def test_closure_timescale_and_edge_speed_fit(traj):
     v, r2 = O.edge_speed_fit(traj)
     assert v == pytest.approx(V * POLY, rel=1e-6) and r2 == pytest.approx(1.0)
-    tau = O.closure_timescale(traj)
-    assert 5 < tau < 60
+    tau = float(O.closure_timescale(traj))
+    # the analytic area of the synthetic wound, A(t)/A(0) = (1 - V t / R0)^2 (the polygon factor
+    # cancels), fitted the way the spec's S12 analog says: ln A over A in [0.05, 1] A(0)
+    t = np.asarray(traj["time"].values, float)               # min
+    a = (1 - V * t / 60.0 / R0) ** 2
+    m = (a >= 0.05) & (t <= analytic_closure_time(R0, V))
+    expect = -1.0 / np.polyfit(t[m], np.log(a[m]), 1)[0]
+    assert tau == pytest.approx(expect, rel=1e-3)
+    assert O.closure_timescale(traj).attrs["units"] == "min"
 
 
 def test_no_closure_threshold_violation_when_area_grows():

@@ -59,7 +59,10 @@ def test_missing_geometry_is_explained():
     assert np.isfinite(float(s["closure_time"]))
     assert np.isnan(float(s["guidance"])) and "geometry" in s["guidance"].attrs["missing"]
     assert np.isfinite(float(s["t1_rate"]))
-    assert "missing" in format_summary(s) or "(" in format_summary(s)
+    # the printed line of a missing observable carries its reason in parentheses
+    line = next(ln for ln in format_summary(s).splitlines() if ln.split()[:1] == ["guidance"])
+    assert line.rstrip().endswith(f"({s['guidance'].attrs['missing']})"), line
+    assert "nan" in line
 
 
 def test_cli_observe(traj, tmp_path, capsys):
