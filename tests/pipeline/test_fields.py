@@ -83,11 +83,17 @@ def test_median_replicate():
 
 def test_figures_without_fields_say_so(config):
     """A trajectory panel whose fields are missing is drawn as 'not available', not an error."""
-    from .test_figures import synthetic_summary
+    import matplotlib.pyplot as plt
 
-    for fig in ("fig1", "fig4", "s13"):
-        from woundheal.figures import plot
-        plot(fig, synthetic_summary(config, fig), fields={})
+    from woundheal.figures import plot
+
+    from .test_figures import placeholders, synthetic_summary
+
+    for fig, sweep in (("fig1", "CF"), ("fig4", "AB"), ("s13", "AC")):
+        f = plot(fig, synthetic_summary(config, fig), fields={})
+        texts = placeholders(f)
+        assert any(f"fields {sweep}/" in t and "not built" in t for t in texts), (fig, texts)
+        plt.close(f)
 
 
 def test_velocity_field_has_velocities_past_the_end_of_a_short_run(tiny_run):
