@@ -191,3 +191,23 @@ def test_levels_whose_runs_all_failed_are_dropped_and_named():
     assert "n = 15" in r.statistic      # 3 levels x 5 replicates: the failed level is not pooled
     r75 = claims.evaluate_one("C75", d)
     assert r75.verdict != NOT_RUN and "v0 = 30.0 (not scored)" in r75.statistic
+
+
+def test_scores_column_is_machine_readable(tmp_path, flipped_rows):
+    """claims.csv's last column ``scores`` is JSON of the scored sub-tests with their numbers, so
+    the CI table can pin statistics (tests/claims/expected_ci.yaml) without parsing the text."""
+    import json
+
+    paths = claims.write_report(flipped_rows, tmp_path / "report")
+    with open(paths["csv"]) as fh:
+        table = {t["id"]: t for t in csv.DictReader(fh) if not t["variant"]}
+    c01 = json.loads(table["C01"]["scores"])
+    assert [q["name"] for q in c01["parts"]] == ["t_c(M) < t_c(C)", "t_c(M) < t_c(PS)"]
+    assert [q["ok"] for q in c01["parts"]] == [False, False]
+    v = c01["parts"][0]["values"]
+    assert v["median M"] == pytest.approx(140, rel=0.05) and v["p"] == pytest.approx(1.0) and v["n"] == 10
+    assert c01["p"] == pytest.approx(float(table["C01"]["p"]), rel=1e-3)   # the CSV p has 3 digits
+    c40 = json.loads(table["C40"]["scores"])          # raised NotRun: no parts, the reason
+    assert c40["parts"] == [] and "not in the summaries" in c40["reason"]
+    c28 = json.loads(table["C28"]["scores"])
+    assert all(isinstance(x, float) or x == "nan" for q in c28["parts"] for x in q["numbers"])

@@ -6,8 +6,10 @@ reason). :func:`evaluate` turns every check of the catalogue into a :class:`Clai
 """
 from __future__ import annotations
 
+import json
 import logging
 import math
+import re
 import traceback
 import warnings
 from dataclasses import dataclass, field, asdict
@@ -48,6 +50,7 @@ class ClaimResult:
     figure: str = ""
     variant: str = ""          # "" for the primary evaluation, else the variant's label
     sweeps: str = ""           # the figure/sweep summaries the check read
+    scores: str = ""           # JSON of the scored sub-tests and their numbers (see scores_json)
 
     def as_row(self) -> dict:
         return asdict(self)
@@ -176,20 +179,72 @@ def load_summaries(results: str | Path, figures: Iterable[str] | None = None) ->
     return out
 
 
+# ============================================================================ machine-readable scores
+#: "name = number" in a sub-test's text (e.g. "rho = 0.95, p = 9.7e-21, n = 40", "k_p* = 4 (mean t_c
+#: 70 min; t(0) = 111, ...)"): the name is the text since the last separator before "=" ("<=" and
+#: ">=" stay inside names)
+_NUM = re.compile(r"((?:[^=,;:\[\]<>]|[<>]=?)+?)\s*(?<![<>])=\s*"
+                  r"(nan|-?inf|[-+]?(?:\d+\.?\d*|\.\d+)(?:e[-+]?\d+)?)(?![\w.])")
+#: every number of a text (for texts without "name = number", e.g. "4 of 5 (need 4)")
+_ANY = re.compile(r"(?<![\w.])(nan|[-+]?(?:\d+\.?\d*|\.\d+)(?:e[-+]?\d+)?)(?![\w.])")
+
+
+def text_numbers(text: str) -> dict:
+    """``{name: value}`` of the "name = number" pairs in a sub-test's text, in order; a repeated
+    name gets " #2", " #3" appended. Units and what follows a number are dropped."""
+    out: dict = {}
+    for m in _NUM.finditer(text or ""):
+        key = m.group(1).strip()
+        if key.startswith("vs "):          # "median M = 140 vs C = 230": the second is "C"
+            key = key[3:].strip()
+        key = key or "value"
+        name, k = key, 2
+        while name in out:
+            name, k = f"{key} #{k}", k + 1
+        out[name] = float(m.group(2))
+    return out
+
+
+def text_all_numbers(text: str) -> list[float]:
+    """Every number in a sub-test's text, in order."""
+    return [float(x) for x in _ANY.findall(text or "")]
+
+
+def _num(x):
+    """A float for JSON: NaN and inf as strings (JSON has no NaN)."""
+    x = float(x)
+    return x if math.isfinite(x) else str(x)
+
+
+def scores_json(outcome: Outcome | None, reason: str = "") -> str:
+    """The ``scores`` column: JSON ``{"parts": [{"name", "ok", "required", "p", "values", "numbers"}],
+    "p", "reason"}`` with ``ok`` true / false / null (n/a), ``values`` the named numbers of the
+    sub-test's text (:func:`text_numbers`) and ``numbers`` all of them in order; NaN is "nan". A check that raised NotRun has no parts and its reason. For
+    tests that pin statistics (tests/claims/expected_ci.yaml) and any other machine reader of
+    ``claims.csv``; the human-readable ``statistic`` column is unchanged."""
+    if outcome is None:
+        return json.dumps({"parts": [], "p": "nan", "reason": reason})
+    parts = [dict(name=q.name, ok=q.ok, required=q.required, p=_num(q.p),
+                  values={k: _num(v) for k, v in text_numbers(q.text).items()},
+                  numbers=[_num(v) for v in text_all_numbers(q.text)]) for q in outcome.parts]
+    return json.dumps({"parts": parts, "p": _num(outcome.p_value()), "reason": reason})
+
+
 # ============================================================================ evaluation
 def _result(cid: str, outcome: Outcome | None, reason: str, used, variant: str) -> ClaimResult:
     m = META[cid]
     thr = REGISTRY[cid].threshold if cid in REGISTRY else ""
     if outcome is None:
         return ClaimResult(cid, m["panel"], m["tier"], m["statement"], "", thr, "", float("nan"),
-                           NOT_RUN, reason, m["figure"], variant, ",".join(dict.fromkeys(used)))
+                           NOT_RUN, reason, m["figure"], variant, ",".join(dict.fromkeys(used)),
+                           scores_json(None, reason))
     note = outcome.note
     if outcome.verdict == NOT_RUN:
         missing = [f"{q.name}: {q.why}" for q in outcome.parts if q.required and q.ok is None]
         note = "; ".join(missing + ([note] if note else [])) or "no scored sub-test"
     return ClaimResult(cid, m["panel"], m["tier"], m["statement"], outcome.statistic(),
                        outcome.threshold or thr, outcome.n, outcome.p_value(), outcome.verdict, note,
-                       m["figure"], variant, ",".join(dict.fromkeys(used)))
+                       m["figure"], variant, ",".join(dict.fromkeys(used)), scores_json(outcome, note))
 
 
 def evaluate_one(cid: str, data: Mapping, variant: str = "") -> ClaimResult:

@@ -17,8 +17,9 @@ from typing import Iterable, Sequence
 from ..atomic import atomic_write
 from ._core import FAIL, NOT_RUN, PASS, VERDICTS, ClaimResult, counts, evaluate, load_summaries
 
+#: ``scores`` (last, machine-readable): JSON of the scored sub-tests and their numbers (_core.scores_json)
 COLUMNS = ("id", "panel", "tier", "statement", "statistic", "threshold", "n", "p", "verdict", "note",
-           "figure", "variant", "sweeps")
+           "figure", "variant", "sweeps", "scores")
 FIGURE_ORDER = ("fig1", "fig2", "fig3", "fig4", "s2", "s3", "s4", "s5", "s6", "s7", "s8", "s9", "s10",
                 "s11", "s12", "s13", "s14", "s15", "methods")
 COLOURS = {PASS: "#1a7f37", FAIL: "#cf222e", NOT_RUN: "#6e7781"}
