@@ -220,3 +220,12 @@ def test_a_column_without_data_does_not_hide_a_fail():
     d["fig3"]["AB"] = g
     r = claims.evaluate_one("C31", d)
     assert r.verdict == FAIL and "fewer than 2 replicates" in r.statistic, r.statistic
+
+
+def test_c82_censored_cells_stay_in_n():
+    """The meta-check's 90 % is of every cell of the built grids: the 4 Fig 3 columns with every
+    run censored are undefined, so 17 passing of 21 (19 needed) is NOT RUN, not 17 of 17 = PASS."""
+    d = paper_world()
+    d["fig3"]["AB"] = censor(d["fig3"]["AB"])
+    r = claims.evaluate_one("C82", d)
+    assert r.verdict == NOT_RUN and "17 of 21 (need 19; 4 undefined)" in r.statistic, r.statistic

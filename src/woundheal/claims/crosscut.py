@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 
 from ._core import FAIL, NOT_RUN, PASS, VARIANT_SEP, NotRun, Outcome, Part, check, fmt
-from ._data import (TC, all_censored, argmin_intermediate, censored_why, constant, dim_values, m_fastest, mode_sel,
+from ._data import (TC, all_censored, k_of_n, argmin_intermediate, censored_why, constant, dim_values, m_fastest, mode_sel,
                     reps, sel, spearman, tc_trend_part, var, ALPHA)
 
 
@@ -48,7 +48,8 @@ def c81(s):
 
 
 def _cells(s):
-    """Every (claim, cell) of the robustness meta-check C82 with its argmin-intermediate verdict."""
+    """Every (claim, cell) of the robustness meta-check C82 with its argmin-intermediate verdict
+    (None: every run of the cell censored, so undefined), and the grids that are not built."""
     out, missing = [], []
 
     def col(label, fig, sweep, over, where=None, pre=None):
@@ -66,7 +67,7 @@ def _cells(s):
             col_ = sel(g, **{over: v})
             if all_censored(col_):
                 # no run of the column closed: its argmin is a tie at t_max, not a failing cell
-                missing.append(f"{label} {over}={v}: every run censored")
+                out.append((f"{label} {over}={v}", None))
                 continue
             try:
                 r = argmin_intermediate(col_, key=("C82", label, v))
@@ -84,10 +85,7 @@ def _cells(s):
         g = s.sweep("fig2", "E")
         for e in dim_values(g, "flower_eps"):
             ok = m_fastest(sel(g, flower_eps=e))
-            if ok is None:
-                missing.append(f"C56 eps={e}: every run censored")
-            else:
-                out.append((f"C56 eps={e}", ok))
+            out.append((f"C56 eps={e}", ok))
     except NotRun as e:
         missing.append(f"C56: {e}")
     try:
@@ -95,10 +93,7 @@ def _cells(s):
         for ad in dim_values(g, "adhesion"):
             for es in dim_values(g, "E_s"):
                 ok = m_fastest(sel(sel(g, adhesion=ad), E_s=es))
-                if ok is None:
-                    missing.append(f"C44 {ad} E_s={es}: every run censored")
-                else:
-                    out.append((f"C44 {ad} E_s={es}", ok))
+                out.append((f"C44 {ad} E_s={es}", ok))
     except NotRun as e:
         missing.append(f"C44: {e}")
     return out, missing
@@ -110,11 +105,16 @@ def c82(s):
     cells, missing = _cells(s)
     if not cells:
         raise NotRun("no grid of the meta-check built: " + "; ".join(missing))
-    k = sum(ok for _, ok in cells)
-    frac = k / len(cells)
-    failed = [name for name, ok in cells if not ok]
-    parts = [Part("pass fraction >= 0.9", bool(frac >= 0.9), f"{k} of {len(cells)} cells ({fmt(frac)}); failing: "
-                  + (", ".join(failed[:12]) + (" ..." if len(failed) > 12 else "") if failed else "none"))]
+    # a cell whose runs were all censored is undefined: it stays in n (the 90 % is of every cell
+    # of the built grids) and decides nothing by itself (k_of_n: 9 of 10 carried over to n)
+    ok, count = k_of_n([c for _, c in cells], 9, 10)
+    k = sum(c is True for _, c in cells)
+    failed = [name for name, c in cells if c is False]
+    und = [name for name, c in cells if c is None]
+    parts = [Part("pass fraction >= 0.9", ok, f"{count} cells ({fmt(k / len(cells))}); failing: "
+                  + (", ".join(failed[:12]) + (" ..." if len(failed) > 12 else "") if failed else "none")
+                  + (f"; every run censored: {', '.join(und[:12])}" + (" ..." if len(und) > 12 else "") if und else ""),
+                  why="(cells with every run censored could decide)")]
     if missing:
         parts.append(Part("grids missing", None, "; ".join(missing), required=False))
     return Outcome(parts, n=f"{len(cells)} cells",
