@@ -5,6 +5,7 @@
 #   snakemake fig3 s8                 # some figures
 #   snakemake --report results/report.html
 #   snakemake -j2 accuracy            # speed against accuracy per resolution knob (docs/accuracy.md)
+#   snakemake -j2 calibrate           # the calibration study of the open choices (docs/model.md, "Readings")
 #   snakemake report                  # the claims report (results/report/index.html) from the figures built
 #   snakemake -j2 videos              # S1-S6 Video (results/videos/s1.mp4 ...; video_s1 ... for one)
 #   snakemake s12                     # real time-lapses tracked (results/tracker/) beside the simulated A(t)
@@ -39,3 +40,4 @@ include: "workflow/rules/figures.smk"
 include: "workflow/rules/report.smk"
 include: "workflow/rules/accuracy.smk"
 include: "workflow/rules/videos.smk"
+include: "workflow/rules/calibrate.smk"

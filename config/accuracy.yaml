@@ -5,9 +5,11 @@
 # initial tissue is cached per seed and not counted). Read and validated by woundheal.accuracy;
 # built by `snakemake -j2 accuracy` (not part of `all`).
 
-# the scene every knob is measured on: pure crawling, the one mode that closes within t_max
-# at the paper's literal parameters (purse-string and mixed runs are censored, docs/model.md)
-scenario: {k_p: 0.0, output_geometry: false}
+# the scene every knob is measured on: pure crawling under the literal reading, the one mode that
+# closes within t_max there (purse-string and mixed runs are censored, docs/model.md). The tables
+# in docs/accuracy.md were measured on it; under the calibrated reading L_max is a model choice
+# (friction and forces are per vertex, f_p is re-calibrated per L_max), not a resolution knob
+scenario: {k_p: 0.0, output_geometry: false, reading: literal}
 seeds: [1, 2, 3]
 
 knobs:

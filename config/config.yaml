@@ -88,7 +88,7 @@ grids:
   RHO: [0.2, 0.4, 0.6, 0.8, 1.0, 1.2]
   KOFF: [5.0, 10.0, 25.0, 50.0, 100.0, 250.0, 500.0]
   GPS: [0.0, 75.0, 150.0, 300.0, 600.0, 1200.0]
-  FP: [0.5, 1.0, 2.0, 4.0, 8.0]
+  FP: [1.25, 2.5, 5.0, 10.0, 20.0]   # uN: x0.25-x4 of the calibrated reading's f_p (5.0 uN, C03; docs/model.md)
   KSTAR: [-0.10, -0.05, 0.0, 0.025, 0.05, 0.075, 0.10, 0.15, 0.20]
   SHAPES: [0.10, 0.15, 0.20]
   MODES3: [C, PS, M]
@@ -111,10 +111,10 @@ figures:
         replicates: 10
       G_inset:    # PS coverage(t) over the whole k_p range
         grid: {k_p: KP}
-      G__fp_cal:  # sensitivity variant of G (docs/claims.md): f_p = 7.75 uN, the C03-calibrated
-        grid: {k_p: [0.0, 4.0, 1000.0]}   # protrusion force (params.F_P_CALIBRATED); the claims
-        replicates: 10                    # on G are re-evaluated with it, rows labelled fp_cal
-        held: {f_p: 7.75}                 # = params.F_P_CALIBRATED
+      G__literal:  # the literal reading of Table 1 beside the calibrated default (docs/model.md,
+        grid: {k_p: [0.0, 4.0, 1000.0]}   # "Readings"): the claims on G are re-evaluated with it,
+        replicates: 10                    # rows labelled literal
+        held: {reading: literal}
       CF:         # snapshots, velocity and traction kymographs at k_p = 4 (C13-C16); the
         grid: {}  # runs of G at k_p = 4, all 10 (C14/C15 pair them: Wilcoxon needs 10)
         replicates: 10

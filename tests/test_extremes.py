@@ -57,7 +57,8 @@ def test_passive_tissue_energy_does_not_increase():
 
 
 # ---- past the edges: each failure mode is an explicit error with advice, never a silent answer
-SMALL = dict(N=30, R=5.0, relax_time=2.0, output_geometry=False)
+# the stability limits are checked on the literal reading's numbers (mobility 1: friction mu)
+SMALL = dict(N=30, R=5.0, relax_time=2.0, output_geometry=False, reading="literal")
 
 
 def test_explicit_bonds_with_too_few_substeps_are_refused_before_the_build():

@@ -5,7 +5,7 @@ from woundheal import ParamError, Params, load_params
 
 
 def test_defaults_are_table_1():
-    p = Params()
+    p = Params(reading="literal").resolved()
     assert (p.K, p.A0, p.P0, p.Gamma, p.f_p, p.v0, p.D_r) == (0.2, 100.0, 36.0, 20.0, 2.0, 10.0, 5.0)
     assert (p.rho, p.E_s, p.mu, p.h_s, p.k_f, p.k_off, p.k_on) == (0.6, 4.0, 7.2e4, 5.0, 4e5, 25.0, 500.0)
     assert (p.R, p.AR, p.gamma_ps, p.k_p, p.dt, p.N) == (15.0, 1.0, 300.0, 4.0, 3.6, 150)
@@ -47,7 +47,9 @@ def test_set_strings_are_coerced():
 
 
 def test_named_f_p_values():
-    from woundheal.params import F_P_CALIBRATED
+    from woundheal.params import F_P_CALIBRATE
 
-    assert load_params(None, ["f_p=calibrated"]).f_p == F_P_CALIBRATED
+    assert load_params(None, ["f_p=calibrated"]).f_p == F_P_CALIBRATE
     assert load_params(None, ["f_p=paper"]).f_p == 2.0
+    assert load_params(None, ["reading=literal"]).resolved().f_p == 2.0
+    assert Params().f_p is None  # the reading's choice: calibrated by C03 (docs/model.md)

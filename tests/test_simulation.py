@@ -35,7 +35,9 @@ def test_trajectory_layout_and_units(short_run, tmp_path):
     x, y = f0.vertex_x.values[wv], f0.vertex_y.values[wv]
     a = 0.5 * np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y)
     assert -a == pytest.approx(float(f0.wound_area), rel=1e-9)
-    assert float(f0.wound_area) == pytest.approx(math.pi * 15 ** 2, rel=0.01)
+    # the wound polygon is inscribed in the R = 15 um circle; at the calibrated reading's vertex
+    # spacing (L_max = 20 um: junction vertices and one per segment) it covers 95-97 % of it
+    assert 0.93 * math.pi * 15 ** 2 < float(f0.wound_area) < math.pi * 15 ** 2
     assert (f0.cell_mode.values == 1).sum() == int(f0.n_wound_cells)
     p = tmp_path / "run.nc"
     write(ds, p)
@@ -63,7 +65,7 @@ def test_crawling_never_switches():
 
 
 def test_runaway_displacement_stops_with_advice():
-    sim = Simulation(Params(f_p=60.0, k_on=0.0, k_off=1e4, dt=36.0), seed=1)
+    sim = Simulation(Params(reading="literal", f_p=60.0, k_on=0.0, k_off=1e4, dt=36.0), seed=1)
     with pytest.raises(SimulationError) as e:
         for _ in range(20):
             sim.step()

@@ -103,7 +103,7 @@ def test_a_wound_that_breaks_the_rim_takes_the_next_voronoi_draw():
     left); the builder takes the next draw of the same stream, deterministically."""
     from woundheal.tissue import make_wounded_tissue
 
-    p = Params(N=50)
+    p = Params(N=50, reading="literal")   # the draw measured at the literal reading's L_max = 1.5 um
     st, diag = make_wounded_tissue(p, np.random.default_rng([1, 0]), p.internal())
     assert diag["attempts"] == 2
     st2, diag2 = make_wounded_tissue(p, np.random.default_rng([1, 0]), p.internal())

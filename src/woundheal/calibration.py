@@ -14,12 +14,23 @@ import numpy as np
 from .energy import cell_forces
 from .geometry import cell_geometry
 from .motility import single_cell_protrusion
-from .params import Params
+from .params import CALIBRATION_VERSION, READINGS, Params
 from .simulation import Simulation
 from .state import SimState
 from . import topology
 
-__all__ = ["single_cell_speed", "calibrate_f_p", "single_cell_state", "calibration_summary"]
+__all__ = ["single_cell_speed", "calibrate_f_p", "single_cell_state", "calibration_summary",
+           "calibrated_f_p", "f_p_key", "CALIBRATION_VERSION", "FP_TARGET", "FP_SEEDS"]
+
+#: the paper's single-cell speed (um/hr) and the seeds of the C03 search
+FP_TARGET = 15.0
+FP_SEEDS = (0, 1, 2)
+#: the inputs of the C03 calibration: the reading's open choices, the friction and the adhesion
+#: model. Every other parameter takes its Table 1 value in the calibration cell, as in the paper,
+#: which calibrated f_p once and then varied E_s, k_off, p0, ... at that f_p (recalibrating per
+#: E_s would erase the stiffness dependence of crawling that Fig 3 is about)
+CALIBRATION_INPUTS = ("mobility", "L_max", "L_min", "calibration_protrusion", "mu", "mu_s",
+                      "adhesion", "catch_k0", "catch_k1", "catch_f0", "catch_f1")
 
 
 def single_cell_state(A0: float, P0: float, L_max: float) -> SimState:
@@ -45,7 +56,8 @@ class _SingleCell(Simulation):
         cell_forces(st.cells, st.cell_n, st.x, st.y, ip["K"], ip["A0"], ip["Gamma"], ip["gamma"], fx, fy)
         _, _, cx, cy = cell_geometry(st.cells, st.cell_n, st.x, st.y)
         single_cell_protrusion(st.cells, st.cell_n, st.bound, cx, cy, st.x, st.y,
-                               self.direction[0], self.direction[1], ip["f_p"], fx, fy)
+                               self.direction[0], self.direction[1], ip["f_p"], fx, fy,
+                               self.p.calibration_protrusion == "all")
         fnx = np.zeros(st.rx.shape[0])
         fny = np.zeros(st.rx.shape[0])
         if self.substrate_moves:
@@ -61,6 +73,9 @@ def single_cell_speed(params: Params | None = None, seed: int = 0, duration_min:
 
     Returns speed, its component along the polarity, and the centroid track (um, min)."""
     p = (params or Params()).replace(v0=0.0, t1=False, substrate_margin=40.0)
+    if p.f_p is None or p.f_p < 0:
+        raise ValueError("single_cell_speed needs a concrete f_p (uN)")
+    p = p.resolved()
     sim = _SingleCell(p, seed, direction)
     dt_min = sim.ip["dt"] * 60.0
     n_tr = int(round(transient_min / dt_min))
@@ -103,21 +118,37 @@ def calibrate_f_p(target: float = 15.0, params: Params | None = None, seeds=(0, 
 
 
 def calibration_summary(seeds, params: Params | None = None, duration_min: float = 120.0,
-                        out=None, log=None):
+                        out=None, log=None, variants=None):
     """C03 as a pipeline step: the single-cell speed (um/hr) of one isolated crawling cell per seed,
     as the sweep ``single_cell`` of the pseudo-figure ``methods`` (``results/methods/summary.nc``)
     that :mod:`woundheal.claims` reads. ``seeds``: one per replicate (from the config's base,
-    :func:`woundheal.pipeline.seed_for`). Returns ``{"single_cell": Dataset}``; writes it
-    atomically to ``out`` when given."""
+    :func:`woundheal.pipeline.seed_for`). ``variants``: ``{label: overrides}``, each written as
+    the sensitivity-variant sweep ``single_cell__<label>`` (default: the literal reading, so the
+    report shows C03 of both readings). Returns ``{sweep: Dataset}``; writes it atomically to
+    ``out`` when given."""
+    base = params or Params()
+    variants = {"literal": {"reading": "literal"}} if variants is None else variants
+    summary = {"single_cell": _single_cell_sweep(seeds, base, duration_min, log, "single_cell")}
+    for label, ov in variants.items():
+        name = f"single_cell__{label}"
+        summary[name] = _single_cell_sweep(seeds, base.replace(**ov), duration_min, log, name)
+    if out is not None:
+        from .pipeline import write_summary
+
+        write_summary(summary, out)
+    return summary
+
+
+def _single_cell_sweep(seeds, params, duration_min, log, name):
     import xarray as xr
 
-    p = params or Params()
+    p = params.resolved()
     rows = []
     for i, seed in enumerate(seeds):
         r = single_cell_speed(p, int(seed), duration_min)
         rows.append((r["speed"], r["speed_along"]))
         if log is not None:
-            log.info("single cell %d/%d (seed %d): %.3f um/hr", i + 1, len(seeds), seed, r["speed"])
+            log.info("%s %d/%d (seed %d): %.3f um/hr", name, i + 1, len(seeds), seed, r["speed"])
     a = np.array(rows, dtype=float).reshape(-1, 2)
     rep = np.arange(len(seeds))
     ds = xr.Dataset(
@@ -128,10 +159,83 @@ def calibration_summary(seeds, params: Params | None = None, duration_min: float
              seed=("replicate", np.asarray(seeds, dtype=np.int64))),
         coords=dict(replicate=rep))
     ds.attrs.update(f_p_uN=float(p.f_p), duration_min=float(duration_min), transient_min=10.0,
-                    figure="methods", sweep="single_cell")
-    summary = {"single_cell": ds}
-    if out is not None:
-        from .pipeline import write_summary
+                    figure="methods", sweep=name, reading=p.reading)
+    return ds
 
-        write_summary(summary, out)
-    return summary
+
+def calibration_reference(params: Params) -> Params:
+    """The parameters of the C03 calibration of ``params``: its :data:`CALIBRATION_INPUTS`
+    (reading fields resolved), every other field at its default."""
+    ref = {k: getattr(params, k) for k in CALIBRATION_INPUTS}
+    ref.update({k: v for k, v in READINGS[params.reading].items()
+                if k in CALIBRATION_INPUTS and ref[k] is None})
+    return Params(reading=params.reading, **ref)
+
+
+def f_p_key(params: Params) -> str:
+    """Hex key of the C03 calibration of ``params``: the calibration version, target and seeds
+    and the calibration inputs (resolved)."""
+    import hashlib
+    import json
+
+    ref = calibration_reference(params)
+    d = {k: getattr(ref, k) for k in CALIBRATION_INPUTS}
+    blob = json.dumps({"v": CALIBRATION_VERSION, "target": FP_TARGET, "seeds": list(FP_SEEDS), "p": d},
+                      sort_keys=True)
+    return hashlib.sha256(blob.encode()).hexdigest()[:20]
+
+
+def _shipped_table() -> dict:
+    import json
+    from pathlib import Path
+
+    f = Path(__file__).parent / "data" / "f_p_calibrated.json"
+    return json.loads(f.read_text()) if f.exists() else {}
+
+
+def _cache_dir():
+    import os
+    from pathlib import Path
+
+    return Path(os.environ.get("WOUNDHEAL_CACHE") or Path.home() / ".cache" / "woundheal") / "f_p"
+
+
+def calibrated_f_p(params: Params, log=None) -> float:
+    """f_p (uN) at which the isolated cell crawls at 15 um/hr (C03) for the calibration inputs of
+    ``params`` (:func:`calibration_reference`). Looked up by :func:`f_p_key` in the table shipped with the package,
+    then in the user cache (``$WOUNDHEAL_CACHE`` or ``~/.cache/woundheal``); computed there and
+    stored (atomically) when missing, so a change of any input can never reuse a stale value."""
+    import json
+
+    from .atomic import write_json
+
+    key = f_p_key(params)
+    hit = _shipped_table().get(key)
+    if hit is None:
+        f = _cache_dir() / f"{key}.json"
+        if f.exists():
+            try:
+                hit = json.loads(f.read_text())
+            except (OSError, ValueError):
+                hit = None
+    if hit is not None:
+        return float(hit["f_p"])
+    import logging
+
+    (log or logging.getLogger("woundheal").info)(
+        f"calibrating f_p for these parameters (C03, key {key}): about 10-30 s, cached afterwards")
+    entry = compute_f_p_entry(params)
+    write_json(entry, _cache_dir() / f"{key}.json")
+    return float(entry["f_p"])
+
+
+def compute_f_p_entry(params: Params) -> dict:
+    """Run the C03 search for the calibration inputs of ``params``; returns the cache entry
+    (f_p uN, speed um/hr, key, version, inputs)."""
+    from .calibration_study import calibrate_f_p_robust
+
+    ref = calibration_reference(params)
+    fp, speed = calibrate_f_p_robust(ref.replace(f_p=2.0 * ref.resolved_field("mobility")),
+                                     target=FP_TARGET, seeds=FP_SEEDS)
+    return dict(f_p=fp, speed=speed, key=f_p_key(params), version=CALIBRATION_VERSION,
+                inputs={k: getattr(ref, k) for k in CALIBRATION_INPUTS})

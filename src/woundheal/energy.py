@@ -92,8 +92,25 @@ def purse_string_energy(ps_u, ps_v, n_ps, x, y, gamma_ps):
 
 
 @njit(cache=True)
-def purse_string_forces(ps_u, ps_v, n_ps, x, y, gamma_ps, fx, fy):
-    """Add the cable force gamma_ps e(u->v) at u and gamma_ps e(v->u) at v for each PS edge (nN)."""
+def purse_string_forces(ps_u, ps_v, n_ps, x, y, gamma_ps, fx, fy, anchored_ends=False):
+    """Add the cable force gamma_ps e(u->v) at u and gamma_ps e(v->u) at v for each PS edge (nN):
+    minus the gradient of :func:`purse_string_energy`.
+
+    ``anchored_ends``: a vertex on exactly one PS edge (where the cable of a PS run ends at a
+    crawling neighbour) takes no cable force: the end is held by the junction it is anchored to,
+    so the cable pulls its interior vertices towards the wound centre (gamma_ps times the turning
+    angle) but does not reel the junction, and with it the neighbour's wound edge, along the
+    wound. Not the gradient of an energy at those vertices; a run of PS cells keeps a continuous
+    cable, and a wound covered all round has no ends (unchanged)."""
+    nmax = 0
+    if anchored_ends:
+        for s in range(n_ps):
+            nmax = max(nmax, ps_u[s] + 1, ps_v[s] + 1)
+    deg = np.zeros(nmax, np.int64)
+    if anchored_ends:
+        for s in range(n_ps):
+            deg[ps_u[s]] += 1
+            deg[ps_v[s]] += 1
     for s in range(n_ps):
         u = ps_u[s]
         v = ps_v[s]
@@ -103,7 +120,9 @@ def purse_string_forces(ps_u, ps_v, n_ps, x, y, gamma_ps, fx, fy):
         if l == 0.0:
             continue
         c = gamma_ps / l
-        fx[u] += c * dx
-        fy[u] += c * dy
-        fx[v] -= c * dx
-        fy[v] -= c * dy
+        if not anchored_ends or deg[u] > 1:
+            fx[u] += c * dx
+            fy[u] += c * dy
+        if not anchored_ends or deg[v] > 1:
+            fx[v] -= c * dx
+            fy[v] -= c * dy

@@ -251,12 +251,14 @@ def _nseg(seg_cell, i):
 
 
 @njit(cache=True)
-def single_cell_protrusion(cells, cell_n, bound, cx, cy, x, y, p_x, p_y, f_p, fx, fy):
+def single_cell_protrusion(cells, cell_n, bound, cx, cy, x, y, p_x, p_y, f_p, fx, fy, all_vertices=False):
     """Calibration set-up (C03, A39): f_p (1 - sigma) p at the vertices of cell 0 with
-    p . (x - c) > 0, for a fixed unit polarity p."""
+    p . (x - c) > 0 (``all_vertices`` False, the spec's front half), or at every vertex: an
+    isolated cell borders free space all round, so Eq. 2 puts f_p on each of its vertices, with
+    the fixed polarity p in place of the bisector. Force in nN."""
     n = cell_n[0]
     for k in range(n):
         v = cells[0, k]
-        if bound[v] == 0 and p_x * (x[v] - cx[0]) + p_y * (y[v] - cy[0]) > 0:
+        if bound[v] == 0 and (all_vertices or p_x * (x[v] - cx[0]) + p_y * (y[v] - cy[0]) > 0):
             fx[v] += f_p * p_x
             fy[v] += f_p * p_y

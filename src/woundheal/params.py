@@ -15,15 +15,33 @@ import math
 from dataclasses import dataclass, field, fields
 from typing import Any
 
-__all__ = ["Params", "ParamError", "FIELD_INFO", "load_params", "F_P_CALIBRATED", "NAMED_VALUES"]
+__all__ = ["Params", "ParamError", "FIELD_INFO", "load_params", "F_P_CALIBRATE", "NAMED_VALUES",
+           "READINGS", "READING_FIELDS", "CALIBRATION_VERSION"]
 
-#: f_p (uN) that gives an isolated crawling cell 15 um/hr in this implementation (claim C03):
-#: bisection over seeds 0-2, 2 hr after a 10 min transient, measured 14.6 um/hr
-#: (``woundheal.calibration.calibrate_f_p``); the paper's 2 uN gives 3.1 um/hr here.
-F_P_CALIBRATED = 7.75
+#: f_p value meaning "the force at which the isolated calibration cell crawls at 15 um/hr (C03),
+#: for the parameters in force" (resolved by :func:`woundheal.calibration.calibrated_f_p`, cached
+#: on disk by its inputs)
+F_P_CALIBRATE = -1.0
+#: bump when the single-cell set-up or the f_p search changes what it finds: every cached f_p
+#: (and every pipeline run id) then stops matching and is recomputed
+CALIBRATION_VERSION = 1
 
 #: names accepted in place of a number (``--set f_p=calibrated``)
-NAMED_VALUES = {"f_p": {"paper": 2.0, "calibrated": F_P_CALIBRATED}}
+NAMED_VALUES = {"f_p": {"paper": 2.0, "calibrated": F_P_CALIBRATE}}
+
+#: The readings of the model: values of the choices the paper leaves open (``docs/model.md``,
+#: "Readings"). A field left at None takes its reading's value; a field set explicitly wins.
+#: ``literal``: Table 1 as printed, the spec's proposals (L_max = 1.5 um, mobility 1, every
+#: boundary T1, front-half calibration cell) and the paper's f_p = 2 uN.
+#: ``calibrated``: chosen by the calibration study (``woundheal.calibration_study``) on the anchor
+#: claims C01, C02, C03, C05, C24 and C25 only, with f_p always re-calibrated by C03.
+READINGS = {
+    "literal": dict(mobility=1.0, L_max=1.5, wound_t1="all", calibration_protrusion="front_half",
+                    cable_ends="free", f_p=2.0),
+    "calibrated": dict(mobility=10.0, L_max=20.0, wound_t1="no_gap_junction",
+                       calibration_protrusion="all", cable_ends="free", f_p=F_P_CALIBRATE),
+}
+READING_FIELDS = tuple(READINGS["literal"])
 
 
 class ParamError(ValueError):
@@ -39,6 +57,11 @@ def _f(default, unit, lo=None, hi=None, doc="", spec="Table 1", choices=None, ki
 class Params:
     """All model and numerical parameters of one run (units in each field's metadata)."""
 
+    # --- the reading of the open choices (READINGS) ---
+    reading: str = _f("calibrated", "-", doc="values of the choices the paper leaves open: "
+                      "calibrated (chosen on the anchor claims, docs/model.md) or literal (Table 1 "
+                      "and the spec's proposals); fields set explicitly override it",
+                      spec="paper-spec 5", choices=tuple(READINGS))
     # --- cell mechanics (Eq. 1) ---
     K: float = _f(0.2, "nN um^-3", 1e-4, 100.0, "area elastic modulus")
     A0: float = _f(100.0, "um^2", 10.0, 1000.0, "preferred cell area")
@@ -46,10 +69,15 @@ class Params:
     Gamma: float = _f(20.0, "nN um^-1", 1e-3, 1000.0, "contractility (Gamma P^2)")
     L_star: float = _f(1.0, "um", 0.01, 10.0, "T1 threshold junction length")
     # --- motility ---
-    f_p: float = _f(2.0, "uN", 0.0, 100.0, "protrusion force per unattached wound vertex; "
-                    "'calibrated' = F_P_CALIBRATED (C03)")
+    f_p: float | None = _f(None, "uN", 0.0, 100.0, "protrusion force per unattached wound vertex; "
+                           "'calibrated' (-1): the C03 value for the parameters in force, "
+                           "'paper' = 2", kind="reading")
     v0: float = _f(10.0, "um hr^-1", 0.0, 200.0, "bulk self-propulsion speed")
     D_r: float = _f(5.0, "hr^-1", 0.0, 1000.0, "rotational diffusion of bulk polarity")
+    calibration_protrusion: str | None = _f(None, "-", doc="vertices of the isolated calibration "
+                                     "cell that protrude (C03, A39): front_half (p . (x - c) > 0) or "
+                                     "all (every vertex borders free space)", spec="A39",
+                                     choices=("front_half", "all"), kind="reading")
     wound_self_propulsion: bool = _f(False, "-", doc="wound cells add mu v0 v_hat (A12 variant)",
                                      spec="A12", kind="bool")
     # --- substrate ---
@@ -60,6 +88,12 @@ class Params:
                    spec="A01")
     mu_s: float = _f(-1.0, "nN s um^-1", -1.0, 1e8, "substrate node friction; -1 means equal to mu",
                      spec="A02")
+    mobility: float | None = _f(None, "-", 0.01, 1000.0,
+                         "mobility of the conservative (energy-gradient) forces relative to the "
+                         "active ones: cell mechanics, purse-string, substrate springs and bonds move "
+                         "against friction mu / mobility, protrusion (f_p) and self-propulsion "
+                         "(speed v0) against mu; 1 = Eq. 2-3 as printed",
+                         spec="paper-spec 5 (S1 Fig step 4)", kind="reading")
     h_s: float = _f(5.0, "um", 0.1, 100.0, "substrate thickness")
     substrate: str = _f("elastic", "-", doc="elastic (node friction), quasistatic or rigid",
                         spec="A02", choices=("elastic", "quasistatic", "rigid"))
@@ -86,6 +120,10 @@ class Params:
                     spec="A19", choices=("circle", "ellipse", "flower"))
     flower_eps: float = _f(0.2, "-", 0.0, 0.5, "flower concavity epsilon", spec="A19")
     gamma_ps: float = _f(300.0, "nN", 0.0, 1e5, "purse-string line tension on PS wound edges")
+    cable_ends: str | None = _f(None, "-", doc="free: a PS run's cable pulls the junction where it "
+                                "ends at a crawler along the wound (A14); anchored: the end is held "
+                                "by that junction and only the cable's interior vertices are pulled",
+                                spec="A14", choices=("free", "anchored"), kind="reading")
     k_p: float = _f(4.0, "hr^-1", 0.0, 1e6, "crawl -> purse-string switching rate")
     switching: str = _f("stochastic", "-", doc="stochastic (rate k_p) or curvature (threshold kappa_star)",
                         spec="3.9", choices=("stochastic", "curvature"))
@@ -98,7 +136,12 @@ class Params:
                          spec="A05", kind="bool")
     # --- topology ---
     t1: bool = _f(True, "-", doc="T1 transitions on (S10 Fig switches them off)", kind="bool")
-    L_max: float = _f(1.5, "um", 0.2, 20.0, "subdivide edges longer than this", spec="A08")
+    wound_t1: str | None = _f(None, "-", doc="all: boundary T1s into and out of the wound edge (A25); "
+                       "no_gap_junction: no T1 of a junction with exactly one vertex on the wound "
+                       "(the authors' Evolver rule), so cells leave the edge only when their wound "
+                       "segment shrinks away", spec="A25", choices=("all", "no_gap_junction"), kind="reading")
+    L_max: float | None = _f(None, "um", 0.2, 100.0, "subdivide edges longer than this", spec="A08",
+                             kind="reading")
     L_min: float = _f(0.5, "um", 0.05, 10.0, "merge edges shorter than this (2-valent vertices)", spec="A08")
     extrude_area: float = _f(0.02, "A0", 0.0, 0.5,
                              "a cell whose signed area falls below this fraction of A0 is removed "
@@ -129,8 +172,9 @@ class Params:
     def __post_init__(self):
         for f in fields(self):
             _check(f, getattr(self, f.name))
-        if self.L_min * 2.0 > self.L_max:
-            raise ParamError(f"L_min={self.L_min} must be at most L_max/2={self.L_max / 2} "
+        L_max = self.resolved_field("L_max")
+        if self.L_min * 2.0 > L_max:
+            raise ParamError(f"L_min={self.L_min} must be at most L_max/2={L_max / 2} "
                              "(hysteresis between subdivision and merging, A08)")
 
     # ------------------------------------------------------------------ derived quantities
@@ -144,15 +188,46 @@ class Params:
         """Target shape index P0 / sqrt(A0)."""
         return self.P0 / math.sqrt(self.A0)
 
+    @property
+    def is_resolved(self) -> bool:
+        """True when every reading field has a concrete value (see :meth:`resolved`)."""
+        return all(getattr(self, k) is not None for k in READING_FIELDS) and self.f_p != F_P_CALIBRATE
+
+    def resolved(self) -> "Params":
+        """A copy with every reading field concrete: None takes the reading's value
+        (``READINGS``) and f_p = calibrated (-1) the C03 force for these parameters, from the
+        on-disk calibration cache (computed there once, in about 10-30 s, when missing)."""
+        if self.is_resolved:
+            return self
+        ch = {k: v for k, v in READINGS[self.reading].items() if getattr(self, k) is None}
+        p = dataclasses.replace(self, **ch)
+        if p.f_p == F_P_CALIBRATE:
+            from .calibration import calibrated_f_p
+
+            p = dataclasses.replace(p, f_p=calibrated_f_p(p))
+        return p
+
+    def resolved_field(self, name: str):
+        """One reading field's value: set explicitly, or the reading's."""
+        v = getattr(self, name)
+        return READINGS[self.reading][name] if v is None else v
+
     def internal(self) -> dict:
-        """Parameters in working units (um, hr, nN)."""
-        mu = self.mu / 3600.0  # nN s/um -> nN hr/um
-        mu_s = mu if self.mu_s < 0 else self.mu_s / 3600.0
+        """Parameters in working units (um, hr, nN), of the resolved parameters."""
+        if not self.is_resolved:
+            return self.resolved().internal()
+        # the mobility m rescales the conservative forces against the active ones; the equivalent
+        # system with friction mu / m and active forces / m is what the integrator solves (the
+        # self-propulsion force mu v0 then keeps its free speed v0; bond tensions and tractions are
+        # those of that system). m = 1 divides by 1.0: bit-identical to Eq. 2-3 as printed.
+        m = self.mobility
+        mu = self.mu / 3600.0 / m  # nN s/um -> nN hr/um
+        mu_s = mu if self.mu_s < 0 else self.mu_s / 3600.0 / m
         a = math.sqrt(2.0 / (math.sqrt(3.0) * self.rho))
         E_s = self.E_s  # kPa == nN/um^2
         return dict(
             K=self.K, A0=self.A0, P0=self.P0, Gamma=self.Gamma, gamma=self.gamma,
-            L_star=self.L_star, f_p=self.f_p * 1e3, v0=self.v0, D_r=self.D_r,
+            L_star=self.L_star, f_p=self.f_p * 1e3 / m, v0=self.v0, D_r=self.D_r,
             rho=self.rho, a=a, E_s=E_s, nu=self.nu, h_s=self.h_s,
             k_s=math.sqrt(3.0) * E_s * self.h_s / 2.0,
             mu=mu, mu_s=mu_s, k_f=self.k_f, k_off=self.k_off, k_on=self.k_on,
@@ -199,7 +274,9 @@ class Params:
             yaml.safe_dump(self.to_dict(), fh, sort_keys=False)
 
     def differences(self) -> dict:
-        """The fields that differ from the paper defaults."""
+        """The fields that differ from the defaults (``Params()``): for a resolved run this
+        includes every reading field and the f_p in force, i.e. what differs from Table 1 as
+        printed plus the reading's choices."""
         base = Params()
         return {k: v for k, v in self.to_dict().items() if getattr(base, k) != v}
 
@@ -220,6 +297,10 @@ def _coerce(key: str, value: Any):
     """Turn strings from the command line into the field's type."""
     info = FIELD_INFO[key]
     default = info["default"]
+    if info.get("kind") == "reading":
+        default = READINGS["literal"][key]
+        if value is None or (isinstance(value, str) and value.strip() == "reading"):
+            return None
     if isinstance(value, str) and value.strip() in NAMED_VALUES.get(key, {}):
         return NAMED_VALUES[key][value.strip()]
     if isinstance(value, str):
@@ -250,6 +331,12 @@ def _check(f, value):
     m = f.metadata
     name = f.name
     default = f.default
+    if m.get("kind") == "reading":
+        if value is None:
+            return  # the reading's value (Params.resolved)
+        if name == "f_p" and value == F_P_CALIBRATE:
+            return
+        default = READINGS["literal"][name]
     if isinstance(default, bool):
         if not isinstance(value, bool):
             raise ParamError(f"parameter '{name}' must be true or false, got {value!r}")

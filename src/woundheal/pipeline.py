@@ -37,6 +37,8 @@ import time
 from pathlib import Path
 from typing import Any, Iterable, Mapping
 
+from .params import CALIBRATION_VERSION
+
 __all__ = [
     "load_config", "check_config", "figure_names", "sweeps_of", "sweep_points", "point_params",
     "canonical_params", "run_id", "seed_for", "expand_grid", "run_table", "replicate_chunks",
@@ -64,7 +66,8 @@ SERIES = {
     "ts_sd_shape_index": "sd_shape_index",
 }
 DEFAULT_SEED_BASE = 20240607
-_ID_SALT = "woundheal-run-v1"
+# the f_p calibration version is part of every run's identity (a calibrated f_p is a marker)
+_ID_SALT = f"woundheal-run-v1-fp{CALIBRATION_VERSION}"
 _SEED_SALT = "woundheal-seed-v1"
 SCALES = ("paper", "quick", "tiny", "ci")
 
@@ -297,7 +300,7 @@ def canonical_params(params: Mapping) -> dict:
 
 @functools.lru_cache(maxsize=None)
 def _canonical_cached(frozen: tuple) -> tuple:
-    from .params import Params
+    from .params import READINGS, Params
 
     p = Params.from_dict(dict(frozen))
     base = Params()
@@ -319,6 +322,10 @@ def _canonical_cached(frozen: tuple) -> tuple:
             ch[k] = getattr(base, k)
     if p.integrator != "explicit":
         ch["explicit_substeps"] = base.explicit_substeps
+    # the reading's open choices enter concretely, so a change of READINGS changes the id; a
+    # calibrated f_p stays the marker -1 (its value is a function of the other fields and of
+    # calibration.CALIBRATION_VERSION, which is in the salt)
+    ch.update({k: v for k, v in READINGS[p.reading].items() if getattr(p, k) is None})
     p = p.replace(**ch)
     return tuple((k, _round(v)) for k, v in sorted(p.differences().items()) if k not in SCENE_KEYS)
 

@@ -12,7 +12,8 @@ def add_subparser(sub) -> None:
     keys = ", ".join(FIELD_INFO)
     p = sub.add_parser(
         "run", help="simulate one wound to closure and write its trajectory",
-        description="Simulate one wound closing under the full model (paper Table 1 defaults) and "
+        description="Simulate one wound closing under the full model (the calibrated reading of "
+                    "Table 1, docs/model.md; --set reading=literal for the table as printed) and "
                     "write the run as a netCDF trajectory (docs/trajectory-format.md).",
         epilog=f"Parameter keys for --set (see `woundheal params` for units and ranges): {keys}",
         formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -83,10 +84,18 @@ def _run(args) -> int:
 
 
 def _params(args) -> int:
-    from .params import FIELD_INFO
+    from .params import F_P_CALIBRATE, FIELD_INFO, READINGS
 
+    print("Defaults of the calibrated reading; a value marked * is the reading's choice "
+          "(--set reading=literal for Table 1 as printed: docs/model.md, 'Readings').")
     for k, m in FIELD_INFO.items():
         rng = f"[{m['lo']}, {m['hi']}]" if m.get("lo") is not None else (
             "{" + ", ".join(m["choices"]) + "}" if m.get("choices") else "")
-        print(f"{k:24s} {m['default']!s:>12} {m['unit']:12s} {rng:22s} {m['doc']} ({m['spec']})")
+        d = m["default"]
+        if m.get("kind") == "reading":
+            v = READINGS["calibrated"][k]
+            lit = READINGS["literal"][k]
+            d = ("C03*" if v == F_P_CALIBRATE else f"{v}*")
+            m = dict(m, doc=f"{m['doc']}; literal: {lit}")
+        print(f"{k:24s} {d!s:>12} {m['unit']:12s} {rng:22s} {m['doc']} ({m['spec']})")
     return 0

@@ -97,7 +97,9 @@ class Simulation:
 
     def __init__(self, params: Params | None = None, seed: int = 0, state: SimState | None = None,
                  require_wound: bool = True, tissue_cache=None):
-        self.p = p = params or Params()
+        # every reading field concrete (READINGS, f_p calibrated by C03): the trajectory records
+        # the values that ran
+        self.p = p = (params or Params()).resolved()
         self.ip = ip = p.internal()
         self.seed = int(seed)
         self.st = None
@@ -174,7 +176,9 @@ class Simulation:
                           f"{n_min} or integrator = rigid_bonds (the k_f -> infinity limit).")
             else:
                 advice = (f"The largest stable dt is {s_max:.3g} s"
-                          + ("; raise mu_s or use substrate = rigid or quasistatic." if term == "substrate" else "."))
+                          + ("; raise mu_s or use substrate = rigid or quasistatic" if term == "substrate" else "")
+                          + (f" (mobility = {p.mobility:g} divides the friction of this term: a lower "
+                             f"mobility also allows a larger dt)" if p.mobility != 1.0 else "") + ".")
             raise self._error(f"dt = {p.dt} s is too large for the {what}", advice)
 
     def _error(self, what: str, advice: str = "") -> SimulationError:
@@ -210,7 +214,8 @@ class Simulation:
         if p.t1:
             eu, ev, ek, ec = topology.t1_step(st, ip["L_star"], st.mode, ip["K"], ip["A0"],
                                               ip["Gamma"], ip["gamma"], ip["gamma_ps"], bs,
-                                              L_new_min=ip["L_min"])
+                                              L_new_min=ip["L_min"],
+                                              no_gap_junction=p.wound_t1 == "no_gap_junction")
             if eu.size:
                 tmin = st.t * 60.0
                 for q in range(eu.size):
@@ -314,7 +319,8 @@ class Simulation:
         edge_flag, v_flag = bs[0], bs[1]
         pu, pv, nps = purse_string_edges(st.cells, st.cell_n, edge_flag, st.mode)
         if nps:
-            purse_string_forces(pu, pv, nps, st.x, st.y, ip["gamma_ps"], fx, fy)
+            purse_string_forces(pu, pv, nps, st.x, st.y, ip["gamma_ps"], fx, fy,
+                                p.cable_ends == "anchored")
         _, _, cx, cy = cell_geometry(st.cells, st.cell_n, st.x, st.y)
         seg_cell, seg_start, seg_len, _ = seg
         active_forces(st.cells, st.cell_n, st.vc, st.vcn, v_flag, st.mode, st.theta, st.bound,

@@ -29,7 +29,7 @@ from .state import SimState
 TISSUE_VERSION = 3  # 3: diagnostics record the Voronoi draws used (tissue_attempts)
 
 TISSUE_FIELDS = ("N", "A0", "P0", "Gamma", "K", "n_lloyd", "shape", "R", "AR", "flower_eps",
-                 "L_max", "L_min", "L_star", "v0", "D_r", "mu", "relax_time")
+                 "L_max", "L_min", "L_star", "v0", "D_r", "mu", "mobility", "relax_time")
 
 _ARRAYS = ("x", "y", "alive", "vid", "bound", "node", "l0", "bond_fx", "bond_fy", "cells",
            "cell_n", "mode", "theta", "vc", "vcn")

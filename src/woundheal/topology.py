@@ -258,14 +258,18 @@ def _cells_energy(cells, cell_n, vc, vcn, x, y, ids, n_ids, mode, K, A0, Gamma, 
 @njit(cache=True)
 def t1_transitions(cells, cell_n, vc, vcn, x, y, alive, bound, node, n_vert, L_star, v_flag,
                    edge_flag, mode, K, A0, Gamma, gamma, gamma_ps, ev_u, ev_v, ev_kind, ev_cells,
-                   force_accept=False, L_new_min=0.0, L_force=0.0):
+                   force_accept=False, L_new_min=0.0, L_force=0.0, no_gap_junction=False):
     """Test every junction (edge between vertices of valence >= 3) shorter than ``L_star``; flip
     it and keep the flip only if the energy of the cells involved (Eq. 1 plus purse-string) falls
     (A25). A cell takes part in at most one flip per call. The two vertices of an accepted flip
     lose their bonds (A23). Events are written to ``ev_*`` (capacity = len(ev_u)).
     ``force_accept`` keeps every geometrically valid flip (for tests). A junction shorter than
     ``L_force`` is flipped whatever the energy: left alone it would shrink through zero length
-    and fold its cells. Returns the number of accepted flips."""
+    and fold its cells. ``no_gap_junction`` skips every junction with exactly one vertex on the
+    wound (the rule of the first author's Surface Evolver code, BanerjeeLab/HNP ``should_t1``:
+    "No T1 back into gap!"): a wound-edge cell then leaves the edge only when its own wound
+    segment shrinks to a short edge, and no cell is pushed into the edge by an intercalation.
+    Returns the number of accepted flips."""
     nc = cell_n.shape[0]
     touched = np.zeros(nc, np.bool_)
     n_ev = 0
@@ -289,6 +293,8 @@ def t1_transitions(cells, cell_n, vc, vcn, x, y, alive, bound, node, n_vert, L_s
             if vcn[u] + (v_flag[u] > 0) != 3 or vcn[v] + (v_flag[v] > 0) != 3:
                 continue
             if math.hypot(x[v] - x[u], y[v] - y[u]) >= L_star:
+                continue
+            if no_gap_junction and (v_flag[u] == 1) != (v_flag[v] == 1):
                 continue
             cand_u[nc_] = u
             cand_v[nc_] = v
@@ -472,7 +478,7 @@ def refine(st, L_max, L_min, L_star, bs=None, return_boundary=False):
 
 
 def t1_step(st, L_star, mode, K, A0, Gamma, gamma, gamma_ps, bs=None, max_events=64,
-            force_accept=False, L_new_min=0.0, L_force=None):
+            force_accept=False, L_new_min=0.0, L_force=None, no_gap_junction=False):
     """T1 transitions (step 3 of Section 3.13). Returns (u, v, kind, cells) arrays of accepted
     events (vertex slots, converted to persistent ids by the caller)."""
     if bs is None:
@@ -485,7 +491,7 @@ def t1_step(st, L_star, mode, K, A0, Gamma, gamma, gamma_ps, bs=None, max_events
     n = t1_transitions(st.cells, st.cell_n, st.vc, st.vcn, st.x, st.y, st.alive, st.bound,
                        st.node, st.n_vert, L_star, bs[1], bs[0], mode, K, A0, Gamma, gamma,
                        gamma_ps, ev_u, ev_v, ev_k, ev_c, force_accept, L_new_min,
-                       0.1 * L_new_min if L_force is None else L_force)
+                       0.1 * L_new_min if L_force is None else L_force, no_gap_junction)
     return ev_u[:n], ev_v[:n], ev_k[:n], ev_c[:n]
 
 

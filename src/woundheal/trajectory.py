@@ -273,6 +273,8 @@ class Recorder:
             conventions="see docs/trajectory-format.md; traction and bond forces are cell-on-substrate",
         )
         for k, v in p.to_dict().items():
+            if v is None:
+                v = "reading"  # not resolved (a run records its resolved values; netCDF has no None)
             attrs[f"param_{k}"] = int(v) if isinstance(v, bool) else v
         for k, v in sim.tissue_diag.items():
             attrs[f"tissue_{k}"] = float(v)

@@ -55,9 +55,11 @@ def make_trajectory(R0=15.0, v=14.0, n_sectors=12, n_rings=5, sub=8, rsub=2, rin
     rng = np.random.default_rng(seed)
     M = n_sectors * sub
     dt_min = 3.6 / 60.0
-    p = woundheal.Params(R=R0, N=n_sectors * n_rings, output_substrate=with_substrate,
-                         output_geometry=with_geometry, substrate_every=substrate_every,
-                         t_max=t_max_min, **(params or {}))
+    # a synthetic trajectory records concrete parameters, as a real run does (the literal reading:
+    # no f_p calibration is needed for a trajectory nobody simulated)
+    p = woundheal.Params(**dict(dict(reading="literal"), **(params or {})), R=R0, N=n_sectors * n_rings,
+                         output_substrate=with_substrate, output_geometry=with_geometry,
+                         substrate_every=substrate_every, t_max=t_max_min).resolved()
     # ---------------------------------------------------------------- reference mesh
     rad = R0 + ring_width * np.arange(n_rings + 1)
     phi = 2 * np.pi * np.arange(M) / M
@@ -331,7 +333,8 @@ def make_gas_trajectory(n_cells=400, n_frames=12, R=15.0, r_in=20.0, r_out=80.0,
     independent: G = 1/2 and C_vv(r > 0) = 0 in expectation. No substrate, no T1s; the wound
     never closes (censored, window = t_end)."""
     rng = np.random.default_rng(seed)
-    p = woundheal.Params(R=R, N=n_cells, output_substrate=False, t_max=(n_frames - 1) * frame_min)
+    p = woundheal.Params(reading="literal", R=R, N=n_cells, output_substrate=False,
+                         t_max=(n_frames - 1) * frame_min).resolved()
     rr = np.sqrt(rng.uniform(r_in ** 2, r_out ** 2, n_cells))
     ph = rng.uniform(-np.pi, np.pi, n_cells)
     cx = np.empty((n_frames, n_cells))

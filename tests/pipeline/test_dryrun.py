@@ -36,7 +36,7 @@ def test_paper_dag_dry_run(tmp_path, config):
     print(f"\nsnakemake -n (paper scale): {stats.get('total')} jobs, {n_runs} simulation runs in "
           f"{sum(c for k, c in stats.items() if k.startswith('simulate_'))} simulation jobs, "
           f"{stats.get('summarize_point')} point summaries")
-    assert n_runs == table.n_replicates.sum() == 1645
+    assert n_runs == table.n_replicates.sum() == 1650
     assert stats["summarize_point"] == len(table)
     assert stats["summarize_figure"] == len(pipeline.figure_names(config))
     assert "all" in stats and "run_index" in stats
