@@ -100,14 +100,14 @@ def test_censored_median_does_not_pass_c02():
     """Every run censored: the median is only known to exceed t_max. With t_max = 130 min it lies
     outside [45, 120] (a defined FAIL); with t_max = 100 min it could lie inside or outside, so the
     part is NOT RUN, never a PASS."""
-    for t_max, want in ((130.0, FAIL), (100.0, NOT_RUN)):
+    for t_max, want in ((130.0, FAIL), (119.99999999999343, FAIL), (100.0, NOT_RUN)):
         d = {"fig1": {"G": make_sweep("fig1", "G", {"k_p": [0.0, 4.0, 1000.0]}, seed=1)}}
         g = d["fig1"]["G"]
         g["closure_time_capped"][:] = t_max
         g["censored"][:] = 1
         r = claims.evaluate_one("C02", d)
         assert r.verdict == want, (t_max, r.statistic)
-        assert f"t_max = {t_max:g}" in r.statistic
+        assert f"t_max = {t_max:.3g}" in r.statistic
     assert "only known to exceed t_max" in r.note
 
 

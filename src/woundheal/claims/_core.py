@@ -185,6 +185,7 @@ def load_summaries(results: str | Path, figures: Iterable[str] | None = None) ->
 #: ">=" stay inside names)
 _NUM = re.compile(r"((?:[^=,;:\[\]<>]|[<>]=?)+?)\s*(?<![<>])=\s*"
                   r"(nan|-?inf|[-+]?(?:\d+\.?\d*|\.\d+)(?:e[-+]?\d+)?)(?![\w.])")
+_CONNECTIVES = {"vs", "at", "of", "in", "over", "and", "or", "with", "to", "for"}
 #: every number of a text (for texts without "name = number", e.g. "4 of 5 (need 4)")
 _ANY = re.compile(r"(?<![\w.])(nan|[-+]?(?:\d+\.?\d*|\.\d+)(?:e[-+]?\d+)?)(?![\w.])")
 
@@ -194,10 +195,25 @@ def text_numbers(text: str) -> dict:
     name gets " #2", " #3" appended. Units and what follows a number are dropped."""
     out: dict = {}
     for m in _NUM.finditer(text or ""):
-        key = m.group(1).strip()
-        if key.startswith("vs "):          # "median M = 140 vs C = 230": the second is "C"
-            key = key[3:].strip()
-        key = key or "value"
+        key = m.group(1)
+        # the name starts after an unclosed "(" ("120 min (5 of 5 censored at t_max = 120)") and is
+        # at most its last two words, without a leading connective ("median M = 140 vs C = 230")
+        depth, start = 0, 0
+        for i, ch in enumerate(key):
+            depth += (ch == "(") - (ch == ")")
+            if depth < 0:
+                depth = 0
+            if ch == "(" and depth == 1:
+                start = i + 1
+        if depth == 0:
+            start = 0 if "(" not in key or key.rstrip().endswith(")") else start
+        words = key[start:].split()
+        ops = [i for i, w in enumerate(words) if w in ("<=", ">=")]
+        # "min over t >= 0.6 min = 1": the name keeps its condition ("t >= 0.6 min")
+        words = words[max(ops[-1] - 1, 0):] if ops else words[-2:]
+        while words and words[0] in _CONNECTIVES:
+            words = words[1:]
+        key = " ".join(words) or "value"
         name, k = key, 2
         while name in out:
             name, k = f"{key} #{k}", k + 1

@@ -39,7 +39,8 @@ def c02(s):
     # [45, 120] when t_max >= 120 (a defined FAIL), undefined when the cap is lower
     txt = f"{fmt(med)} min ({cens} of {len(v)} censored at t_max = {fmt(tmax)})"
     if len(v) and 2 * cens >= len(v):
-        ok = False if tmax >= 120 else None
+        # (the simulated end time carries the float sum of the steps: 119.99999999999343 is 120)
+        ok = False if (tmax >= 120.0 or np.isclose(tmax, 120.0, rtol=1e-9, atol=0)) else None
     else:
         ok = bool(45 <= med <= 120)
     parts = [Part("median t_c", ok, txt, why="(half or more of the runs censored below 120 min: the median "
