@@ -141,3 +141,21 @@ def test_robust_calibration_counts_an_unstable_run_as_too_fast(monkeypatch):
     f, s = calibration_study.calibrate_f_p_robust(Params(f_p=20.0), target=10.0, tol=0.01)
     assert f == pytest.approx(5.0, abs=0.01) and s == pytest.approx(10.0, abs=0.01)
     assert F_P_CALIBRATE < 0 and math.isfinite(f)
+
+
+@pytest.mark.slow
+def test_sub_iterations_are_the_mobility_factor_in_the_small_step_limit():
+    """relax_substeps = n (mobility 1) and mobility = n advance the same dynamics: over 6 minutes
+    of a purse-string wound their areas agree to a few percent (docs/model.md measures both)."""
+    import woundheal
+
+    kw = dict(reading="calibrated", k_p=1000.0, t_max=6.0, output_geometry=False)
+    fp = Params().resolved().f_p
+    a = woundheal.simulate(Params(mobility=4.0, f_p=fp, **kw), seed=3)
+    b = woundheal.simulate(Params(mobility=1.0, relax_substeps=4, f_p=fp, **kw), seed=3)
+    c = woundheal.simulate(Params(mobility=1.0, f_p=fp, **kw), seed=3)
+    da = 1 - a["wound_area"].values[-1] / a["wound_area"].values[0]
+    db = 1 - b["wound_area"].values[-1] / b["wound_area"].values[0]
+    dc = 1 - c["wound_area"].values[-1] / c["wound_area"].values[0]
+    assert abs(da - db) < 0.25 * da, (da, db)
+    assert dc < 0.6 * da      # and both differ from no acceleration at all

@@ -154,6 +154,10 @@ class Params:
     integrator: str = _f("rigid_bonds", "-", doc="rigid_bonds (k_f -> inf, A03a) or explicit (sub-stepped)",
                          spec="A03", choices=("rigid_bonds", "explicit"))
     explicit_substeps: int = _f(40, "-", 1, 100000, "explicit sub-steps per dt", spec="A03", kind="int")
+    relax_substeps: int = _f(1, "-", 1, 1000, "gradient steps of the conservative forces per dt (the "
+                             "first with the active forces): the sub-iteration alternative to "
+                             "mobility, about mobility = n at n times the cost (rigid_bonds only)",
+                             spec="paper-spec 5 (S1 Fig step 4)", kind="int")
     t_max: float = _f(360.0, "min", 0.1, 10000.0, "cap on simulated time (censoring)", spec="A04")
     closure_fraction: float = _f(0.01, "-", 1e-4, 0.5, "closure when A <= this * A(0)", spec="A04")
     max_step_displacement: float = _f(1.0, "um", 1e-3, 100.0,

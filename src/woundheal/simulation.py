@@ -267,6 +267,15 @@ class Simulation:
             dmax = rigid_bond_step(st.n_vert, st.alive, st.bound, st.node, st.l0, st.x, st.y,
                                    st.rx, st.ry, fx, fy, fnx, fny, st.node_fixed, ip["mu"],
                                    ip["mu_s"], self.substrate_moves, ip["dt"], st.bond_fx, st.bond_fy)
+            # the alternative to the mobility factor: n - 1 further gradient steps of the
+            # conservative forces alone within the step (S1 Fig step 4, "minimize mechanical
+            # energy"), topology and modes held; the active forces advanced once
+            for _ in range(p.relax_substeps - 1):
+                fx, fy, fnx, fny = self.forces(bs, self.seg, active=False)
+                dmax = max(dmax, rigid_bond_step(
+                    st.n_vert, st.alive, st.bound, st.node, st.l0, st.x, st.y, st.rx, st.ry, fx, fy,
+                    fnx, fny, st.node_fixed, ip["mu"], ip["mu_s"], self.substrate_moves, ip["dt"],
+                    st.bond_fx, st.bond_fy))
         else:
             dmax = self._explicit_substeps(bs)
         if p.pin_outer:
@@ -298,8 +307,9 @@ class Simulation:
         st = self.st
         return int(_count_folded(st.cells, st.cell_n, st.x, st.y))
 
-    def forces(self, bs, seg):
-        """Non-bond forces on vertices (cells, purse-string, activity) and spring forces on nodes."""
+    def forces(self, bs, seg, active=True):
+        """Non-bond forces on vertices (cells, purse-string, and with ``active`` protrusion and
+        self-propulsion) and spring forces on nodes (nN)."""
         st, p, ip = self.st, self.p, self.ip
         cap = st.capacity
         fx = np.zeros(cap)
@@ -323,9 +333,10 @@ class Simulation:
                                 p.cable_ends == "anchored")
         _, _, cx, cy = cell_geometry(st.cells, st.cell_n, st.x, st.y)
         seg_cell, seg_start, seg_len, _ = seg
-        active_forces(st.cells, st.cell_n, st.vc, st.vcn, v_flag, st.mode, st.theta, st.bound,
-                      seg_cell, seg_start, seg_len, cx, cy, st.x, st.y, ip["mu"] * ip["v0"],
-                      ip["f_p"], p.wound_self_propulsion, fx, fy, st.n_vert)
+        if active:
+            active_forces(st.cells, st.cell_n, st.vc, st.vcn, v_flag, st.mode, st.theta, st.bound,
+                          seg_cell, seg_start, seg_len, cx, cy, st.x, st.y, ip["mu"] * ip["v0"],
+                          ip["f_p"], p.wound_self_propulsion, fx, fy, st.n_vert)
         fnx = np.zeros(st.rx.shape[0])
         fny = np.zeros(st.rx.shape[0])
         if self.substrate_moves:
