@@ -229,3 +229,24 @@ def test_c82_censored_cells_stay_in_n():
     d["fig3"]["AB"] = censor(d["fig3"]["AB"])
     r = claims.evaluate_one("C82", d)
     assert r.verdict == NOT_RUN and "17 of 21 (need 19; 4 undefined)" in r.statistic, r.statistic
+
+
+@pytest.mark.parametrize("cid, fig, sweep, name, where", [
+    ("C33", "fig3", "AB", "mean_strain_energy", lambda g: g["k_p"] == 4.0),
+    ("C69", "fig4", "CDE", "t1_rate", lambda g: g["p0"] == 3.6),
+    ("C67", "fig4", "CDE", "guidance", lambda g: g["k_p"] == 4.0),
+])
+def test_one_level_without_the_observable_does_not_hide_a_fail(cid, fig, sweep, name, where):
+    """Reversed world, with one level's observable all NaN: the other levels still FAIL the claim
+    (a NotRun raised inside the loop used to make it NOT RUN); the level is shown as n/a."""
+    d = paper_world(flip=True)
+    if cid == "C33":   # <SE> rising with E_s: the reversed world does not reverse C33
+        g = d[fig][sweep].copy(deep=True)
+        g[name] = (g[name] * g["E_s"] ** 2).transpose(*g[name].dims)
+        d[fig][sweep] = g
+    assert claims.evaluate_one(cid, d).verdict == FAIL
+    g = d[fig][sweep].copy(deep=True)
+    g[name] = g[name].where(~where(g))
+    d[fig][sweep] = g
+    r = claims.evaluate_one(cid, d)
+    assert r.verdict == FAIL and "[n/a]" in r.statistic and name in r.statistic, r.statistic

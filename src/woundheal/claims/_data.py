@@ -365,15 +365,25 @@ def tc_trend_part(name, ds, dim: str, sign: int, transform_x=None, required=True
     """:func:`trend_part` of the closure times of ``ds`` pooled over ``dim``; NOT RUN when every run
     is censored (rho undefined: all t_c tied at t_max). ``transform_x``: e.g. the duty ratio of
     k_off (C45)."""
-    cells = [sel(ds, **{dim: x}) for x in dim_values(ds, dim)]
-    cells = [c for c in cells if not all_failed(c)]
-    cens = censored_part(name, *cells, what="rho", required=required)
-    if cens is not None:
-        return cens
-    x, y = pairs(ds, dim, TC)
-    if transform_x is not None:
-        x = transform_x(x)
-    return trend_part(name, x, y, sign, required=required)
+    def part():
+        cells = [sel(ds, **{dim: x}) for x in dim_values(ds, dim)]
+        cells = [c for c in cells if not all_failed(c)]
+        cens = censored_part(name, *cells, what="rho", required=required)
+        if cens is not None:
+            return cens
+        x, y = pairs(ds, dim, TC)
+        if transform_x is not None:
+            x = transform_x(x)
+        return trend_part(name, x, y, sign, required=required)
+
+    # a level without closure times is this trend's n/a, not a NotRun for the claim's other trends
+    return guarded(name, part, required=required)
+
+
+def obs_trend_part(name, ds, dim: str, obs: str, sign: int, required=True) -> Part:
+    """:func:`trend_part` of observable ``obs`` pooled over ``dim``; n/a (not a NotRun for the
+    claim) when a level lacks the observable."""
+    return guarded(name, lambda: trend_part(name, *pairs(ds, dim, obs), sign, required=required), required=required)
 
 
 def tc_mw_part(name, a, b, label=("a", "b"), required=True) -> Part:
@@ -425,10 +435,14 @@ def m_fastest(cell) -> bool | None:
     decides (:func:`combine`)."""
     res = []
     for other in ("C", "PS"):
-        a, b = mode_sel(cell, "M"), mode_sel(cell, other)
-        if all_censored(a, b):
-            res.append(None)
+        try:
+            a, b = mode_sel(cell, "M"), mode_sel(cell, other)
+            if all_censored(a, b):
+                res.append(None)
+                continue
+            x, y = tc(a)[0], tc(b)[0]
+        except NotRun:
+            res.append(None)      # no closure times for a mode here: undefined, the other still decides
             continue
-        x, y = tc(a)[0], tc(b)[0]
         res.append(bool(np.mean(x) < np.mean(y) and mw_less(x, y) < ALPHA))
     return combine(res)

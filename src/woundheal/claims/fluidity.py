@@ -6,8 +6,8 @@ from scipy import stats
 
 from ._core import NotRun, Outcome, Part, check, fmt
 from ._data import (ALPHA, TC, all_censored, argmin_parts, censor_note, censored_part, constant, dim_values,
-                    guarded, k_of_n, mode_sel, mw_less, mw_part, need_levels, pairs, reps, rng, sel, spearman, tc,
-                    tc_mw_part, tc_trend_part, trend_part, var, failed_levels, join_notes, paired_part)
+                    guarded, k_of_n, mode_sel, mw_less, mw_part, need_levels, reps, rng, sel, spearman, tc,
+                    tc_mw_part, tc_trend_part, obs_trend_part, var, failed_levels, join_notes, paired_part)
 
 #: centres of the 24 theta bins of ``theta_density`` (deg), in storage order
 THETA_CENTRES = np.sort(np.where(np.arange(24) * 15.0 > 180.0, np.arange(24) * 15.0 - 360.0, np.arange(24) * 15.0))
@@ -80,7 +80,7 @@ def _rank(values):
 @check("C66", "each p0: Spearman rho(G, k_p) > 0, p < 0.05; default p0: G(0) < G(4) < G(1000), MW p < 0.05 per pair")
 def c66(s):
     g = _cde(s)
-    parts = [trend_part(f"p0 = {fmt(p0)}", *pairs(sel(g, p0=p0), "k_p", "guidance"), +1) for p0 in dim_values(g, "p0")]
+    parts = [obs_trend_part(f"p0 = {fmt(p0)}", sel(g, p0=p0), "k_p", "guidance", +1) for p0 in dim_values(g, "p0")]
     def cmp(a, b):
         d = sel(g, p0=3.6)
         x, y = (reps(var(sel(d, k_p=k), "guidance")) for k in (a, b))
@@ -94,14 +94,14 @@ def c66(s):
 def c67(s):
     g = _cde(s)
     need_levels(dim_values(g, "p0"), 2, "p0")
-    return Outcome([trend_part(f"k_p = {fmt(k)}", *pairs(sel(g, k_p=k), "p0", "guidance"), -1) for k in dim_values(g, "k_p")])
+    return Outcome([obs_trend_part(f"k_p = {fmt(k)}", sel(g, k_p=k), "p0", "guidance", -1) for k in dim_values(g, "k_p")])
 
 
 @check("C68", "each k_p: Spearman rho(T1 rate, p0) > 0, p < 0.05")
 def c68(s):
     g = _cde(s)
     need_levels(dim_values(g, "p0"), 2, "p0")
-    return Outcome([trend_part(f"k_p = {fmt(k)}", *pairs(sel(g, k_p=k), "p0", "t1_rate"), +1) for k in dim_values(g, "k_p")],
+    return Outcome([obs_trend_part(f"k_p = {fmt(k)}", sel(g, k_p=k), "p0", "t1_rate", +1) for k in dim_values(g, "k_p")],
                    note="t1_rate: accepted T1s per hr over [0, t_c] (all kinds)")
 
 
@@ -110,8 +110,7 @@ def c68(s):
 def c69(s):
     g = _cde(s)
     kps = [float(k) for k in dim_values(g, "k_p")]
-    parts = []
-    for p0 in dim_values(g, "p0"):
+    def level(p0):
         c = sel(g, p0=p0)
         means = np.array([np.mean(reps(var(sel(c, k_p=k), "t1_rate"))) for k in kps])
         kmax = kps[int(np.argmax(means))]
@@ -120,9 +119,11 @@ def c69(s):
         p_a = mw_less(t1k, reps(var(sel(c, k_p=0.0), "t1_rate")))
         p_b = mw_less(t1k, reps(var(sel(c, k_p=4.0), "t1_rate")))
         ok = bool(0 < kmax < 1000 and (lowest or (p_a < ALPHA and p_b < ALPHA)))
-        parts.append(Part(f"p0 = {fmt(p0)}", ok, f"argmax k_p = {fmt(kmax)}; means {', '.join(fmt(m) for m in means)} /hr; "
-                          f"T1(1000) lowest: {lowest}; MW p vs 0/4 = {fmt(p_a)}/{fmt(p_b)}"))
-    return Outcome(parts)
+        return Part(f"p0 = {fmt(p0)}", ok, f"argmax k_p = {fmt(kmax)}; means {', '.join(fmt(m) for m in means)} /hr; "
+                    f"T1(1000) lowest: {lowest}; MW p vs 0/4 = {fmt(p_a)}/{fmt(p_b)}")
+
+    # a p0 without T1 rates (or without k_p = 0, 4, 1000) is n/a; the others are scored
+    return Outcome([guarded(f"p0 = {fmt(p0)}", lambda p0=p0: level(p0)) for p0 in dim_values(g, "p0")])
 
 
 @check("C70", "each p0: argmax_kp T1 rate = argmin_kp t_c or an adjacent grid value, for >= 5 of 7 p0")

@@ -6,7 +6,7 @@ from scipy import stats
 
 from ._core import NotRun, Outcome, Part, check, fmt
 from ._data import (ALPHA, TC, all_censored, argmin_parts, censor_note, censored_part, combine, constant,
-                    dim_values, frac_needed, k_of_n, m_fastest, mode_sel, mw_less, need_levels, pairs, pearson, reps,
+                    dim_values, frac_needed, guarded, k_of_n, m_fastest, mode_sel, mw_less, need_levels, pairs, pearson, reps,
                     sel, spearman, tc, tc_trend_part, trend_part, var)
 
 
@@ -96,8 +96,7 @@ def c33(s):
     g = s.sweep("fig3", "AB")
     es = [e for e in dim_values(g, "E_s") if float(e) >= 0.5]
     need_levels(es, 2, "E_s >= 0.5")
-    parts = []
-    for k in dim_values(g, "k_p"):
+    def column(k):
         cell = sel(g, k_p=k)
         means = [float(np.mean(reps(var(sel(cell, E_s=e), "mean_strain_energy")))) for e in es]
         dec = bool(np.all(np.diff(means) < 0))
@@ -107,8 +106,12 @@ def c33(s):
             xs += [e] * len(v)
             ys += list(v)
         tp = trend_part(f"k_p = {fmt(k)}", xs, ys, -1)
-        parts.append(Part(tp.name, bool(dec and tp.ok), f"means {', '.join(fmt(m) for m in means)}; {tp.text}", p=tp.p))
-    return Outcome(parts)
+        # not decreasing is a FAIL whatever rho; an undefined rho leaves a decreasing column n/a
+        return Part(tp.name, combine([dec, tp.ok]), f"means {', '.join(fmt(m) for m in means)}; {tp.text}", p=tp.p,
+                    why=tp.why)
+
+    # one k_p column without <SE> is n/a, the others are scored
+    return Outcome([guarded(f"k_p = {fmt(k)}", lambda k=k: column(k)) for k in dim_values(g, "k_p")])
 
 
 @check("C34", "over all (E_s, k_p) cells: Spearman rho(mean t_c, mean <SE>) < 0, p < 0.01; within each E_s rho < 0; "
@@ -346,9 +349,10 @@ def c44(s):
             m, cr, ps = (tc(mode_sel(cell, k))[0] for k in ("M", "C", "PS"))
             p1, p2 = mw_less(m, cr), mw_less(m, ps)
             txt.append(f"E_s={es}: M {fmt(np.mean(m))}, C {fmt(np.mean(cr))}, PS {fmt(np.mean(ps))} min, p {fmt(p1)}/{fmt(p2)}"
-                       + (" (every run censored)" if oks[-1] is None else ""))
+                       + (" (undefined: no run of M and a compared mode closed, or no closure times)"
+                          if oks[-1] is None else ""))
         ok, count = k_of_n(oks, 5, 6)
-        parts.append(Part(str(ad), ok, f"{count} levels; " + "; ".join(txt), why="(levels with every run censored could decide)"))
+        parts.append(Part(str(ad), ok, f"{count} levels; " + "; ".join(txt), why="(undefined levels could decide)"))
     return Outcome(parts, n=f"{g.sizes.get('replicate', 0)} per cell", note=censor_note(g))
 
 

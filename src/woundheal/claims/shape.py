@@ -6,8 +6,8 @@ from scipy import stats
 
 from ._core import NotRun, Outcome, Part, check, fmt
 from ._data import (ALPHA, TC, all_censored, argmin_parts, censor_note, censored_part, constant,
-                    dim_values, m_fastest, mode_sel, mw_less, mw_part, need_levels, pairs, reps, rng, sel, spearman, tc,
-                    tc_mw_part, tc_trend_part, trend_part, var)
+                    dim_values, m_fastest, mode_sel, mw_less, mw_part, need_levels, reps, rng, sel, spearman, tc,
+                    tc_mw_part, tc_trend_part, obs_trend_part, var)
 from ..observables.summary import VN_KAPPA_STATS
 
 
@@ -89,7 +89,7 @@ def c50(s):
     g = s.sweep("fig2", "AB")
     rs = np.array([float(r) for r in dim_values(g, "R")])
     need_levels(rs, 2, "R")
-    parts = [trend_part(f"k_p = {fmt(k)}", *pairs(sel(g, k_p=k), "R", "mean_strain_energy"), +1) for k in dim_values(g, "k_p")]
+    parts = [obs_trend_part(f"k_p = {fmt(k)}", sel(g, k_p=k), "R", "mean_strain_energy", +1) for k in dim_values(g, "k_p")]
     slopes = {}
     for k in (0.0, 4.0, 1000.0):
         try:
@@ -193,7 +193,7 @@ def c56(s):
         p1, p2 = mw_less(m, cr), mw_less(m, ps)
         parts.append(Part(f"eps = {e}", m_fastest(c),
                           f"M {fmt(np.mean(m))}, C {fmt(np.mean(cr))}, PS {fmt(np.mean(ps))} min; p {fmt(p1)}/{fmt(p2)}",
-                          p=max(p1, p2), why="(every run of M and of a compared mode censored: the comparison is undefined)"))
+                          p=max(p1, p2), why="(no run of M and of a compared mode closed, or no closure times: the comparison is undefined)"))
     return Outcome(parts, n=f"{g.sizes.get('replicate', 0)} per cell", note=censor_note(g))
 
 
