@@ -212,7 +212,8 @@ def c57(s):
         parts.append(censored_part(f"eps = {e}", ccs, cm, what="the comparison", text=txt)
                      or Part(f"eps = {e}", bool(np.mean(cs) <= np.mean(m) + sem), txt))
         parts.append(censored_part(f"eps = {e} MW CS > M not significant", ccs, cm, what="the MW test", required=False)
-                     or Part(f"eps = {e} MW CS > M not significant", bool(not (p < ALPHA)), f"p = {fmt(p)}", required=False))
+                     or Part(f"eps = {e} MW CS > M not significant", bool(not (p < ALPHA)) if np.isfinite(p) else None,
+                             f"p = {fmt(p)}", required=False, why="(fewer than 2 runs)"))
     return Outcome(parts, note="CS at the configured kappa* (config modes.CS), not yet the S7 Fig B argmin; " + censor_note(g))
 
 
@@ -284,9 +285,15 @@ def c59(s):
     iqr = q75 - q25
     mean_v = d["sum_v"] / d["n"]
     eff = abs(a) * iqr
-    ok = bool(not (p_two < ALPHA) or eff < 0.2 * mean_v)
+    # "a not significant" needs a defined bootstrap p: an undefined one (degenerate resamples)
+    # leaves only the effect-size branch, and with neither defined the part is n/a, never a PASS
+    if np.isfinite(p_two):
+        ok = bool(not (p_two < ALPHA) or eff < 0.2 * mean_v)
+    else:
+        ok = True if (np.isfinite(eff) and eff < 0.2 * mean_v) else None
     return Outcome([Part("no curvature dependence", ok, f"a = {fmt(a)}, p_boot(two-sided) = {fmt(p_two)}; |a| IQR = {fmt(eff)} "
-                         f"vs 0.2 mean v_n = {fmt(0.2 * mean_v)} um/hr", p=p_two)],
+                         f"vs 0.2 mean v_n = {fmt(0.2 * mean_v)} um/hr", p=p_two,
+                         why="(slope and its bootstrap undefined: no curvature spread)")],
                    n=f"{len(st)} replicates, {int(d['n'])} samples", note="IQR(kappa) = median over replicates of the per-run IQR")
 
 
