@@ -4,8 +4,8 @@ from __future__ import annotations
 import numpy as np
 
 from ._core import NotRun, Outcome, Part, check, fmt
-from ._data import (ALPHA, all_censored, censor_note, censored_part, combine, dim_values, mode_sel, reps, sel,
-                    spearman, tc, tc_mw_part, trend_part, var, t_max_of, frac_needed)
+from ._data import (ALPHA, all_censored, censor_note, censored_part, combine, dim_values, k_of_n, mode_sel,
+                    not_failed, reps, sel, spearman, tc, tc_mw_part, trend_part, var, t_max_of)
 
 
 def _series(ds, name, allow_nan=False):
@@ -185,14 +185,14 @@ def c06(s):
     g = mode_sel(s.sweep("fig1", "G"), "M")
     t, a = _series(g, "ts_area_fraction")
     _, cov = _series(g, "ts_purse_string_fraction")
-    ratios, bics, covs = [], [], []
+    ratios, bics, covs, short = [], [], [], 0
     mean_cov = np.nanmean(cov, axis=0)
-    for row in a:
+    live = not_failed(g)
+    for row in a[live]:
         m = np.isfinite(row) & (row >= 0.02) & (row > 0)
-        if m.sum() < 8:
-            continue
-        fit = _two_segment(t[m], np.log(row[m]))
+        fit = _two_segment(t[m], np.log(row[m])) if m.sum() >= 8 else None
         if fit is None:
+            short += 1     # too few frames above 0.02 A0 to fit: undefined, still counted in n
             continue
         e, l, tb, dbic = fit
         ratios.append(abs(l) / abs(e) if e != 0 else np.inf)
@@ -201,9 +201,11 @@ def c06(s):
     if not ratios:
         raise NotRun("no replicate with enough frames above 0.02 A0")
     ratios, bics, covs = map(np.array, (ratios, bics, covs))
-    need = frac_needed(len(ratios), 4, 5)
-    parts = [Part("late/early slope >= 1.5", bool(np.sum(ratios >= 1.5) >= need),
-                  f"{int(np.sum(ratios >= 1.5))} of {len(ratios)} (need {need}); ratios " + ", ".join(fmt(r) for r in ratios)),
+    # 4 of 5 over every run that did not fail: a replicate without a fit neither passes nor
+    # shrinks n and the number needed (k_of_n)
+    ok, count = k_of_n([bool(r >= 1.5) for r in ratios] + [None] * short, 4, 5)
+    parts = [Part("late/early slope >= 1.5", ok, f"{count}; ratios " + ", ".join(fmt(r) for r in ratios),
+                  why="(replicates without enough frames above 0.02 A0 could decide)"),
              Part("dBIC < -10", bool(np.median(bics) < -10), f"median dBIC = {fmt(np.median(bics))}"),
              Part("coverage at breakpoint >= 0.5", bool(np.median(covs) >= 0.5), f"median {fmt(np.median(covs))}")]
     return Outcome(parts, n=str(len(ratios)), note="dBIC and breakpoint coverage scored on the replicate median; "
