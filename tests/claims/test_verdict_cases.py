@@ -7,6 +7,8 @@ once. A verdict a check cannot give by construction is listed in ``IMPOSSIBLE`` 
 (e.g. C40 and C62 need observables the summaries do not carry, C12 and C39 read no summaries) and
 the test asserts that too, so a change that makes it possible shows up here.
 """
+import json
+
 import numpy as np
 import pytest
 import xarray as xr
@@ -395,10 +397,16 @@ def test_verdict_case(worlds, cid, want):
     r = claims.evaluate_one(cid, data)
     assert r.verdict == want, (r.statistic, r.note)
     assert "check raised" not in r.note, r.note
+    parts = json.loads(r.scores)["parts"]
     if want == FAIL:
-        assert "[FAIL]" in r.statistic          # the failing sub-test is named with its numbers
+        # a *required* sub-test fails, and it is shown with its numbers
+        assert any(q["required"] and q["ok"] is False for q in parts), r.statistic
+        assert "[FAIL]" in r.statistic
     if want == NOT_RUN:
         assert r.note                           # with the reason
+        assert not any(q["required"] and q["ok"] is False for q in parts), r.statistic
+    if want == PASS:
+        assert all(q["ok"] is True for q in parts if q["required"]) and parts, r.statistic
 
 
 @pytest.mark.parametrize("cid, v", sorted(IMPOSSIBLE))
