@@ -104,7 +104,9 @@ def test_fast_self_propulsion_absorbs_instead_of_inverting():
     run goes on, the absorbed cells' loops are empty and their absorbers' are not."""
     from woundheal import Params
 
-    sim = Simulation(Params(v0=30.0, k_p=1000.0, t_max=95.0), seed=1)
+    # the literal reading, where this squeeze was measured (with mobility 10 the cell mechanics
+    # resist v0 = 30 um/hr ten times better and no cell gets that small in 95 min)
+    sim = Simulation(Params(v0=30.0, k_p=1000.0, t_max=95.0, reading="literal"), seed=1)
     sim.run()
     st = sim.st
     ev = [e for e in sim.extrusion_events if e[4] >= 0]

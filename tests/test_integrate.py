@@ -28,7 +28,8 @@ def test_rigid_bond_keeps_rod_length_and_balances_forces():
 
 @pytest.mark.slow
 def test_rigid_bonds_match_explicit_substeps_at_20_min():
-    common = dict(t_max=20.0, output_geometry=False, strain_energy_every=100000)
+    """The literal reading (docs/model.md: 0.67 % on seed 1)."""
+    common = dict(t_max=20.0, output_geometry=False, strain_energy_every=100000, reading="literal")
     a = woundheal.simulate(Params(**common), seed=1)
     b = woundheal.simulate(Params(integrator="explicit", explicit_substeps=40, **common), seed=1)
     ra = float(a.wound_area[-1] / a.wound_area[0])
@@ -36,12 +37,26 @@ def test_rigid_bonds_match_explicit_substeps_at_20_min():
     assert abs(ra / rb - 1) < 0.02, (ra, rb)
 
 
+@pytest.mark.slow
+def test_rigid_bonds_match_explicit_substeps_at_the_calibrated_reading():
+    """Mobility 10 makes the explicit bond springs ten times stiffer per step: 420 sub-steps
+    (twice the stated limit of 201, the literal test's margin; several bonds can share a node)
+    against the rigid rods, over the first 3 minutes of the default."""
+    fp = Params().resolved().f_p
+    common = dict(t_max=3.0, output_geometry=False, strain_energy_every=100000, f_p=fp)
+    a = woundheal.simulate(Params(**common), seed=1)
+    b = woundheal.simulate(Params(integrator="explicit", explicit_substeps=420, **common), seed=1)
+    ra = float(a.wound_area[-1] / a.wound_area[0])
+    rb = float(b.wound_area[-1] / b.wound_area[0])
+    assert ra < 0.99 and abs(ra / rb - 1) < 0.02, (ra, rb)
+
+
 def test_quasistatic_substrate_is_in_equilibrium_where_unbound():
     """With no node friction, the spring force on every free node without bonds vanishes after
     each step (the implicit solve), while bound nodes carry their vertices' loads."""
     from woundheal.simulation import Simulation
 
-    sim = Simulation(Params(substrate="quasistatic"), seed=2)
+    sim = Simulation(Params(substrate="quasistatic"), seed=2)  # the calibrated reading
     for _ in range(2):
         sim.step()
     st = sim.st

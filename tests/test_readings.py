@@ -85,12 +85,16 @@ def test_no_gap_junction_rule_blocks_t1s_into_the_edge():
 
     kinds = {}
     for rule in ("all", "no_gap_junction"):
-        sim = Simulation(Params(reading="literal", mobility=10.0, f_p=10.0, L_max=20.0, k_p=1000.0,
-                                t_max=20.0, wound_t1=rule), seed=1)
+        # the calibrated reading otherwise (seed 1, 60 min: 16 removals and 14 insertions with
+        # every boundary T1, 3 removals and none into the edge with the rule)
+        sim = Simulation(Params(k_p=1000.0, t_max=60.0, wound_t1=rule), seed=1)
         sim.run()
         kinds[rule] = [e[1] for e in sim.t1_events]
-    assert kinds["all"].count(T1_WOUND_INSERTION) > 0
+    from woundheal.topology import T1_WOUND_REMOVAL
+
+    assert kinds["all"].count(T1_WOUND_INSERTION) >= 5
     assert kinds["no_gap_junction"].count(T1_WOUND_INSERTION) == 0
+    assert kinds["no_gap_junction"].count(T1_WOUND_REMOVAL) < kinds["all"].count(T1_WOUND_REMOVAL)
 
 
 def test_f_p_calibration_is_cached_by_its_inputs(tmp_path, monkeypatch):

@@ -72,10 +72,7 @@ def single_cell_speed(params: Params | None = None, seed: int = 0, duration_min:
     """Centroid speed (um/hr) of an isolated crawling cell with fixed polarity (C03).
 
     Returns speed, its component along the polarity, and the centroid track (um, min)."""
-    p = (params or Params()).replace(v0=0.0, t1=False, substrate_margin=40.0)
-    if p.f_p is None or p.f_p < 0:
-        raise ValueError("single_cell_speed needs a concrete f_p (uN)")
-    p = p.resolved()
+    p = (params or Params()).replace(v0=0.0, t1=False, substrate_margin=40.0).resolved()
     sim = _SingleCell(p, seed, direction)
     dt_min = sim.ip["dt"] * 60.0
     n_tr = int(round(transient_min / dt_min))

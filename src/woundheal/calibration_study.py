@@ -21,8 +21,8 @@ from .params import READING_FIELDS, Params
 __all__ = ["ANCHORS", "calibrate_f_p_robust", "point_params", "run_point", "score_point",
            "scan", "MODES"]
 
-#: the claims the calibration may look at (and nothing else)
-ANCHORS = ("C01", "C02", "C03", "C05", "C24", "C25")
+#: the claims the calibration may look at (and nothing else); the report marks them
+from .claims.catalogue import CALIBRATION_CLAIMS as ANCHORS  # noqa: E402
 #: k_p (1/hr) of crawling, mixed and purse-string
 MODES = {"C": 0.0, "M": 4.0, "PS": 1000.0}
 

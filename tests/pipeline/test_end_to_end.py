@@ -1,4 +1,4 @@
-"""A tiny DAG (fig1 at scale=tiny: 5 runs of 3 simulated minutes, 2 of them the f_p = 7.75 uN variant) with `snakemake -j2` in a
+"""A tiny DAG (fig1 at scale=tiny: 5 runs of 3 simulated minutes, 2 of them the literal-reading variant) with `snakemake -j2` in a
 temporary directory: runs, summaries, figure, report, and a second invocation with nothing to do."""
 import pytest
 import xarray as xr
@@ -23,7 +23,7 @@ def test_tiny_fig1(tiny_run):
         assert ds.attrs["run_id"] == runs[0].parent.name
         assert int(ds.attrs["seed"]) == pipeline.seed_for({}, 0)
     s = pipeline.read_summary(res / "fig1" / "summary.nc")
-    assert set(s) == {"G", "G_inset", "CF", "G__fp_cal"}
+    assert set(s) == {"G", "G_inset", "CF", "G__literal"}
     g = s["G"]
     assert list(g["k_p"].values) == [0.0, 1000.0] and g.sizes["replicate"] == 1
     assert "ts_area_fraction" in g and float(g["ts_area_fraction"].isel(t=0).min()) == pytest.approx(1.0)

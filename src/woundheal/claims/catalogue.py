@@ -2,6 +2,11 @@
 the check uses (the report groups by it; "methods" for claims without a simulated figure) and the
 statement, as the spec words it. Generated once from the spec; edit here when the spec changes."""
 
+#: the anchor claims the calibration study scores to choose the calibrated reading
+#: (woundheal.calibration_study, docs/model.md "Readings"): used for calibration, so not evidence;
+#: every other claim is validation and is never tuned to
+CALIBRATION_CLAIMS = ("C01", "C02", "C03", "C05", "C24", "C25")
+
 #: (id, panel, tier, figure, statement)
 CATALOGUE = [
     ('C01', 'Fig 1G (also abstract and Discussion)', 1, 'fig1',

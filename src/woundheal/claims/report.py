@@ -16,10 +16,13 @@ from typing import Iterable, Sequence
 
 from ..atomic import atomic_write
 from ._core import FAIL, NOT_RUN, PASS, VERDICTS, ClaimResult, counts, evaluate, load_summaries
+from .catalogue import CALIBRATION_CLAIMS
 
 #: ``scores`` (last, machine-readable): JSON of the scored sub-tests and their numbers (_core.scores_json)
+#: ``role``: "calibration" for the anchor claims the calibrated reading was chosen on
+#: (catalogue.CALIBRATION_CLAIMS), "validation" for every other
 COLUMNS = ("id", "panel", "tier", "statement", "statistic", "threshold", "n", "p", "verdict", "note",
-           "figure", "variant", "sweeps", "scores")
+           "figure", "variant", "sweeps", "role", "scores")
 FIGURE_ORDER = ("fig1", "fig2", "fig3", "fig4", "s2", "s3", "s4", "s5", "s6", "s7", "s8", "s9", "s10",
                 "s11", "s12", "s13", "s14", "s15", "methods")
 COLOURS = {PASS: "#1a7f37", FAIL: "#cf222e", NOT_RUN: "#6e7781"}
@@ -44,8 +47,14 @@ def to_csv(results: Sequence[ClaimResult]) -> str:
     for r in results:
         row = r.as_row()
         row["p"] = _p(row["p"])
+        row["role"] = role(r.id)
         w.writerow(row)
     return buf.getvalue()
+
+
+def role(cid: str) -> str:
+    """"calibration" for an anchor claim the calibrated reading was chosen on, else "validation"."""
+    return "calibration" if cid in CALIBRATION_CLAIMS else "validation"
 
 
 def _group_key(fig: str) -> tuple:
@@ -140,6 +149,15 @@ def to_html(results: Sequence[ClaimResult], figures_dir: str | Path | None = Non
         for v in VERDICTS:
             tot[v] += cc[v]
     out.append("<tr><th>all</th>" + "".join(f"<th>{tot[v]}</th>" for v in VERDICTS) + f"<th>{sum(tot.values())}</th></tr></table>")
+    prim = [r for r in results if not r.variant]
+    val = [r for r in prim if r.id not in CALIBRATION_CLAIMS]
+    vc = {v: sum(r.verdict == v for r in val) for v in VERDICTS}
+    out.append(f"<p><b>Calibration claims are not evidence.</b> The default model is the calibrated reading "
+               f"(docs/model.md, 'Readings'): its open choices were picked on the anchor claims "
+               f"{', '.join(CALIBRATION_CLAIMS)} only (marked <i>used for calibration</i> below), on seeds of "
+               f"their own. The other {len(val)} claims are validation, never tuned to: "
+               + ", ".join(f"{vc[v]} {v}" for v in VERDICTS) + ". Rows labelled 'sensitivity variant: literal' "
+               "re-evaluate a claim with the literal reading of Table 1.</p>")
     n_var = sum(1 for r in results if r.variant)
     if n_var:
         out.append(f"<p>{n_var} sensitivity-variant row(s) (highlighted) follow the claims they re-evaluate; "
@@ -169,7 +187,8 @@ def to_html(results: Sequence[ClaimResult], figures_dir: str | Path | None = Non
                    "<th>measured</th><th>threshold (spec test)</th><th>n</th><th>p</th><th>note</th></tr>")
         for r in rows:
             cls = " class='variant'" if r.variant else ""
-            label = e(r.id) + (f"<br>sensitivity variant: {e(r.variant)}" if r.variant else "")
+            label = (e(r.id) + (f"<br>sensitivity variant: {e(r.variant)}" if r.variant else "")
+                     + ("<br><i>used for calibration</i>" if r.id in CALIBRATION_CLAIMS else ""))
             out.append(f"<tr{cls}><td>{label}</td><td>{r.tier}</td><td>{e(r.panel)}</td><td>{e(r.statement)}</td>"
                        f"<td class='v' style='background:{COLOURS.get(r.verdict, '#888')}'>{e(r.verdict)}</td>"
                        f"<td class='stat'>{e(r.statistic)}</td><td>{e(r.threshold)}</td><td>{e(str(r.n))}</td>"
