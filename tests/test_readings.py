@@ -85,8 +85,8 @@ def test_no_gap_junction_rule_blocks_t1s_into_the_edge():
 
     kinds = {}
     for rule in ("all", "no_gap_junction"):
-        # the calibrated reading otherwise (seed 1, 60 min: 16 removals and 14 insertions with
-        # every boundary T1, 3 removals and none into the edge with the rule)
+        # the calibrated reading otherwise (seed 1, 60 min: 68 removals and 66 insertions with
+        # every boundary T1, 2 removals and none into the edge with the rule)
         sim = Simulation(Params(k_p=1000.0, t_max=60.0, wound_t1=rule), seed=1)
         sim.run()
         kinds[rule] = [e[1] for e in sim.t1_events]

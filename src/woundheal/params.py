@@ -38,7 +38,7 @@ NAMED_VALUES = {"f_p": {"paper": 2.0, "calibrated": F_P_CALIBRATE}}
 READINGS = {
     "literal": dict(mobility=1.0, L_max=1.5, wound_t1="all", calibration_protrusion="front_half",
                     cable_ends="free", f_p=2.0),
-    "calibrated": dict(mobility=10.0, L_max=20.0, wound_t1="no_gap_junction",
+    "calibrated": dict(mobility=7.5, L_max=6.0, wound_t1="no_gap_junction",
                        calibration_protrusion="all", cable_ends="free", f_p=F_P_CALIBRATE),
 }
 READING_FIELDS = tuple(READINGS["literal"])
