@@ -280,36 +280,48 @@ def aggregate_study(files, out_csv, out_png, out_chosen) -> dict:
 
 
 def landscape_figure(df, chosen: dict):
-    """One panel per (wound_t1, calibration_protrusion): mobility x L_max, colour = anchor
-    claims passed, text = median closure times C / M / PS (min)."""
+    """One panel per combination of the categorical choices present (wound_t1,
+    calibration_protrusion, cable_ends): mobility x L_max, colour = anchor claims passed, text =
+    median closure times of crawling / mixed / purse-string (min; inf = most runs censored); the
+    chosen point outlined in red."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.patches import Rectangle
 
-    cats = [c for c in ("wound_t1", "calibration_protrusion") if c in df]
+    cats = [c for c in ("wound_t1", "calibration_protrusion", "cable_ends") if c in df]
     groups = list(df.groupby(cats)) if cats else [((), df)]
-    fig, axes = plt.subplots(1, len(groups), figsize=(4.2 * len(groups), 3.8), squeeze=False)
-    for ax, (key, g) in zip(axes[0], groups):
-        ms = sorted(g["mobility"].unique()) if "mobility" in g else [1.0]
-        ls = sorted(g["L_max"].unique()) if "L_max" in g else [1.5]
+    ncol = min(3, len(groups))
+    nrow = int(math.ceil(len(groups) / ncol))
+    ms = sorted(df["mobility"].unique()) if "mobility" in df else [1.0]
+    ls = sorted(df["L_max"].unique()) if "L_max" in df else [1.5]
+    fig, axes = plt.subplots(nrow, ncol, figsize=(1.0 + 0.85 * len(ms) * ncol, 0.6 + 1.25 * len(ls) * nrow),
+                             squeeze=False, constrained_layout=True)
+    im = None
+    for ax, (key, g) in zip(axes.flat, groups):
         Z = np.full((len(ls), len(ms)), np.nan)
         for _, r in g.iterrows():
             i = ls.index(r.get("L_max", 1.5))
             j = ms.index(r.get("mobility", 1.0))
             Z[i, j] = r["n_pass"]
-            star = all(r.get(k) == v for k, v in chosen.items())
-            ax.text(j, i, f"{r['tc_C']:.0f}/{r['tc_M']:.0f}/{r['tc_PS']:.0f}" + ("\n(chosen)" if star else ""),
-                    ha="center", va="center", fontsize=7, color="k")
-        im = ax.imshow(Z, origin="lower", vmin=0, vmax=len(ANCHORS), cmap="viridis", alpha=0.8)
-        ax.set_xticks(range(len(ms)), [f"{m:g}" for m in ms])
-        ax.set_yticks(range(len(ls)), [f"{x:g}" for x in ls])
-        ax.set_xlabel("mobility of conservative forces")
-        ax.set_ylabel("L_max (um)")
+            ax.text(j, i, f"C {r['tc_C']:.0f}\nM {r['tc_M']:.0f}\nPS {r['tc_PS']:.0f}", ha="center",
+                    va="center", fontsize=6.5)
+            if all(r.get(k) == v for k, v in chosen.items()):
+                ax.add_patch(Rectangle((j - 0.5, i - 0.5), 1, 1, fill=False, ec="red", lw=2.5))
+        im = ax.imshow(Z, origin="lower", vmin=0, vmax=len(ANCHORS), cmap="viridis", alpha=0.75,
+                       aspect="auto")
+        ax.set_xticks(range(len(ms)), [f"{m:g}" for m in ms], fontsize=7)
+        ax.set_yticks(range(len(ls)), [f"{x:g}" for x in ls], fontsize=7)
+        ax.set_xlabel("mobility", fontsize=7)
+        ax.set_ylabel("L_max (um)", fontsize=7)
         key = key if isinstance(key, tuple) else (key,)
-        ax.set_title(", ".join(f"{c}={k}" for c, k in zip(cats, key)), fontsize=8)
-    fig.colorbar(im, ax=axes[0].tolist(), label="anchor claims passed (of 6)")
-    fig.suptitle("Calibration landscape: median t_c C / M / PS (min), anchor claims only", fontsize=9)
+        ax.set_title("\n".join(f"{c} = {k}" for c, k in zip(cats, key)), fontsize=7)
+    for ax in list(axes.flat)[len(groups):]:
+        ax.set_visible(False)
+    fig.colorbar(im, ax=axes, label="anchor claims passed (of 6)", shrink=0.8)
+    fig.suptitle("Calibration landscape (anchor claims only): median t_c in min; red = chosen",
+                 fontsize=9)
     return fig
 
 
