@@ -287,11 +287,11 @@ scales:
     held: {t_max: 3.0, relax_time: 2.0, N: 40}
   ci:
     # the claims' CI trend run (tests/claims, docs/claims.md): every tier-1 claim's sweep with
-    # 2-3 values per swept key, 5 replicates (the spec's minimum for C01) and t_max = 120 min,
-    # the upper bound of C02's window (a later closure fails C02 whatever t_max is; for the
-    # "A faster than B" tests censoring at 120 min can turn a pass into a tie, never a fail into
-    # a pass). Grids are chosen to share runs with the default wound; one-value grids make the
-    # claims over them NOT RUN. Build with the targets of tests/claims/conftest.py.
+    # 2-3 values per swept key, 5 replicates (the spec's minimum for C01) and t_max = 240 min:
+    # under the calibrated reading crawling and purse-string wounds close in about 2.5 hr, so a
+    # shorter cap would leave their comparisons to censoring (undefined: NOT RUN). Grids are
+    # chosen to share runs with the default wound; one-value grids make the claims over them
+    # NOT RUN. Build with the targets of tests/claims/conftest.py.
     grids:
       KP: [0.0, 4.0, 1000.0]
       ES3: [4.0, 16.0]
@@ -311,7 +311,7 @@ scales:
     thin: 2
     keep_dims: [mode, adhesion, t1, k_p]
     max_replicates: 5
-    held: {t_max: 120.0}
+    held: {t_max: 240.0}
 
 # Videos S1-S6 (docs/pipeline.md, "Videos"; `snakemake -j2 videos`, or `video_s1` ... `video_s6`):
 # each video is a list of panels played on a common clock, each panel replicate 0 of a run the
