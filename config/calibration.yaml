@@ -30,8 +30,8 @@ scales:
   quick:
     seeds: [1000, 1001, 1002]
     grid:
-      mobility: [5.0, 10.0]
-      L_max: [20.0]
+      mobility: [7.5, 10.0]
+      L_max: [6.0]
       wound_t1: [no_gap_junction]
       calibration_protrusion: [front_half, all]
       cable_ends: [free]
@@ -39,15 +39,17 @@ scales:
     seeds: [1000]
     t_max: 60.0
     grid:
-      mobility: [10.0]
-      L_max: [20.0]
+      mobility: [7.5]
+      L_max: [6.0]
       wound_t1: [no_gap_junction]
       calibration_protrusion: [all]
+      cable_ends: [free]
   ci:
     seeds: [1000]
     t_max: 60.0
     grid:
-      mobility: [10.0]
-      L_max: [20.0]
+      mobility: [7.5]
+      L_max: [6.0]
       wound_t1: [no_gap_junction]
       calibration_protrusion: [all]
+      cable_ends: [free]

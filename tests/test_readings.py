@@ -98,7 +98,7 @@ def test_no_gap_junction_rule_blocks_t1s_into_the_edge():
 
 
 def test_f_p_calibration_is_cached_by_its_inputs(tmp_path, monkeypatch):
-    from woundheal import calibration, calibration_study
+    from woundheal import calibration
 
     monkeypatch.setenv("WOUNDHEAL_CACHE", str(tmp_path))
     monkeypatch.setattr(calibration, "_shipped_table", lambda: {})
@@ -108,7 +108,7 @@ def test_f_p_calibration_is_cached_by_its_inputs(tmp_path, monkeypatch):
         calls.append(params)
         return 1.0 + 0.1 * params.E_s + 0.01 * params.resolved_field("mobility"), target
 
-    monkeypatch.setattr(calibration_study, "calibrate_f_p_robust", fake)
+    monkeypatch.setattr(calibration, "calibrate_f_p", fake)
     p = Params(mobility=3.0)
     f1 = calibration.calibrated_f_p(p)
     assert len(calls) == 1 and calls[0].E_s == 4.0          # Table 1 values, not the run's
@@ -133,7 +133,7 @@ def test_default_reading_ships_its_calibration():
 
 
 def test_robust_calibration_counts_an_unstable_run_as_too_fast(monkeypatch):
-    from woundheal import calibration, calibration_study
+    from woundheal import calibration
     from woundheal.simulation import SimulationError
 
     def fake_speed(params, seed, duration_min):
@@ -142,7 +142,7 @@ def test_robust_calibration_counts_an_unstable_run_as_too_fast(monkeypatch):
         return dict(speed_along=2.0 * params.f_p)
 
     monkeypatch.setattr(calibration, "single_cell_speed", fake_speed)
-    f, s = calibration_study.calibrate_f_p_robust(Params(f_p=20.0), target=10.0, tol=0.01)
+    f, s = calibration.calibrate_f_p(Params(f_p=20.0), target=10.0, tol=0.01)
     assert f == pytest.approx(5.0, abs=0.01) and s == pytest.approx(10.0, abs=0.01)
     assert F_P_CALIBRATE < 0 and math.isfinite(f)
 

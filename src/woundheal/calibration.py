@@ -3,7 +3,8 @@ substrate with a fixed polarity p, protruding with f_p (1 - sigma) p at the vert
 p . (x - c) > 0; every other force as in the full model with v0 = 0.
 
 ``single_cell_speed`` returns the centroid speed (um/hr) averaged after a transient, and
-``calibrate_f_p`` bisects f_p to a target speed (the paper calibrated to about 15 um/hr).
+``calibrate_f_p`` searches f_p for a target speed (the paper calibrated to about 15 um/hr), and
+``calibrated_f_p`` is that search's result for given parameters, cached on disk by its inputs.
 """
 from __future__ import annotations
 
@@ -90,28 +91,52 @@ def single_cell_speed(params: Params | None = None, seed: int = 0, duration_min:
                 track=tr, f_p=p.f_p)
 
 
-def calibrate_f_p(target: float = 15.0, params: Params | None = None, seeds=(0, 1, 2),
-                  lo: float = 0.5, hi: float = 20.0, tol: float = 0.5, duration_min: float = 120.0):
-    """Bisect f_p (uN) so that the seed-mean single-cell speed is ``target`` um/hr (+- tol)."""
-    base = params or Params()
+def calibrate_f_p(params: Params, target: float = 15.0, seeds=(0, 1, 2), tol: float = 0.3,
+                         f_start: float | None = None, duration_min: float = 120.0, log=None):
+    """f_p (uN) at which the isolated cell with fixed polarity crawls at ``target`` um/hr
+    (seed mean of the speed along the polarity, C03), by a safeguarded secant search on
+    log f_p. A run that the model stops (too fast for the step) counts as too fast, so the search
+    goes on below it. Returns (f_p, speed)."""
+    from .simulation import SimulationError
 
     def speed(fp):
-        return float(np.mean([single_cell_speed(base.replace(f_p=fp), s, duration_min)["speed_along"]
-                              for s in seeds]))
+        try:
+            return float(np.mean([single_cell_speed(params.replace(f_p=fp), s, duration_min)["speed_along"]
+                                  for s in seeds]))
+        except SimulationError:
+            return math.inf
 
-    s_lo, s_hi = speed(lo), speed(hi)
-    if not s_lo <= target <= s_hi:
-        raise ValueError(f"target {target} um/hr outside [{s_lo:.2f}, {s_hi:.2f}] for f_p in [{lo}, {hi}] uN")
-    for _ in range(30):
-        mid = 0.5 * (lo + hi)
-        s = speed(mid)
+    if f_start:
+        f0 = f_start
+    elif params.f_p is not None and params.f_p > 0:
+        f0 = params.f_p
+    else:  # about the paper's 2 uN per unit of mobility (speed ~ f_p / (mu / m))
+        f0 = 1.0 * params.resolved_field("mobility")
+    lo = hi = None  # brackets (f, s) with s < target and s > target
+    f = f0
+    for it in range(16):
+        s = speed(f)
+        if log:
+            log(f"  f_p = {f:.4g} uN -> {s:.3f} um/hr")
         if abs(s - target) <= tol:
-            return mid, s
+            return f, s
         if s < target:
-            lo = mid
+            lo = (f, s) if lo is None or f > lo[0] else lo
         else:
-            hi = mid
-    return mid, s
+            hi = (f, s) if hi is None or f < hi[0] else hi
+        if lo and hi and math.isfinite(hi[1]):
+            # secant inside the bracket (speed is close to linear in f_p)
+            f_new = lo[0] + (target - lo[1]) * (hi[0] - lo[0]) / (hi[1] - lo[1])
+            if not lo[0] < f_new < hi[0]:
+                f_new = 0.5 * (lo[0] + hi[0])
+        elif lo and hi:
+            f_new = 0.5 * (lo[0] + hi[0])
+        elif lo:
+            f_new = lo[0] * min(4.0, target / max(lo[1], 1e-3))
+        else:
+            f_new = hi[0] * (max(0.25, target / hi[1]) if math.isfinite(hi[1]) else 0.5)
+        f = f_new
+    raise RuntimeError(f"f_p calibration did not converge (last {f:.4g} uN, {s:.3f} um/hr)")
 
 
 def calibration_summary(seeds, params: Params | None = None, duration_min: float = 120.0,
@@ -229,10 +254,8 @@ def calibrated_f_p(params: Params, log=None) -> float:
 def compute_f_p_entry(params: Params) -> dict:
     """Run the C03 search for the calibration inputs of ``params``; returns the cache entry
     (f_p uN, speed um/hr, key, version, inputs)."""
-    from .calibration_study import calibrate_f_p_robust
-
     ref = calibration_reference(params)
-    fp, speed = calibrate_f_p_robust(ref.replace(f_p=2.0 * ref.resolved_field("mobility")),
+    fp, speed = calibrate_f_p(ref.replace(f_p=2.0 * ref.resolved_field("mobility")),
                                      target=FP_TARGET, seeds=FP_SEEDS)
     return dict(f_p=fp, speed=speed, key=f_p_key(params), version=CALIBRATION_VERSION,
                 inputs={k: getattr(ref, k) for k in CALIBRATION_INPUTS})

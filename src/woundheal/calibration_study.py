@@ -12,72 +12,19 @@ from __future__ import annotations
 
 import itertools
 import math
-from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 
 from .params import READING_FIELDS, Params
 
-__all__ = ["ANCHORS", "calibrate_f_p_robust", "point_params", "run_point", "score_point",
-           "scan", "MODES"]
+__all__ = ["ANCHORS", "run_point", "score_point", "MODES", "load_study", "point_token",
+           "run_study_point", "choose", "study_table", "aggregate_study", "landscape_figure",
+           "ship_table"]
 
 #: the claims the calibration may look at (and nothing else); the report marks them
 from .claims.catalogue import CALIBRATION_CLAIMS as ANCHORS  # noqa: E402
 #: k_p (1/hr) of crawling, mixed and purse-string
 MODES = {"C": 0.0, "M": 4.0, "PS": 1000.0}
-
-
-def calibrate_f_p_robust(params: Params, target: float = 15.0, seeds=(0, 1, 2), tol: float = 0.3,
-                         f_start: float | None = None, duration_min: float = 120.0, log=None):
-    """f_p (uN) at which the isolated cell with fixed polarity crawls at ``target`` um/hr
-    (seed mean of the speed along the polarity, C03), by a safeguarded secant search on
-    log f_p. A run that the model stops (too fast for the step) counts as too fast, so the search
-    goes on below it. Returns (f_p, speed)."""
-    from .calibration import single_cell_speed
-    from .simulation import SimulationError
-
-    def speed(fp):
-        try:
-            return float(np.mean([single_cell_speed(params.replace(f_p=fp), s, duration_min)["speed_along"]
-                                  for s in seeds]))
-        except SimulationError:
-            return math.inf
-
-    if f_start:
-        f0 = f_start
-    elif params.f_p is not None and params.f_p > 0:
-        f0 = params.f_p
-    else:  # about the paper's 2 uN per unit of mobility (speed ~ f_p / (mu / m))
-        f0 = 1.0 * params.resolved_field("mobility")
-    lo = hi = None  # brackets (f, s) with s < target and s > target
-    f = f0
-    for it in range(16):
-        s = speed(f)
-        if log:
-            log(f"  f_p = {f:.4g} uN -> {s:.3f} um/hr")
-        if abs(s - target) <= tol:
-            return f, s
-        if s < target:
-            lo = (f, s) if lo is None or f > lo[0] else lo
-        else:
-            hi = (f, s) if hi is None or f < hi[0] else hi
-        if lo and hi and math.isfinite(hi[1]):
-            # secant inside the bracket (speed is close to linear in f_p)
-            f_new = lo[0] + (target - lo[1]) * (hi[0] - lo[0]) / (hi[1] - lo[1])
-            if not lo[0] < f_new < hi[0]:
-                f_new = 0.5 * (lo[0] + hi[0])
-        elif lo and hi:
-            f_new = 0.5 * (lo[0] + hi[0])
-        elif lo:
-            f_new = lo[0] * min(4.0, target / max(lo[1], 1e-3))
-        else:
-            f_new = hi[0] * (max(0.25, target / hi[1]) if math.isfinite(hi[1]) else 0.5)
-        f = f_new
-    raise RuntimeError(f"f_p calibration did not converge (last {f:.4g} uN, {s:.3f} um/hr)")
-
-
-def point_params(base: Params, point: dict, f_p: float) -> Params:
-    return base.replace(**point, f_p=f_p)
 
 
 def _one(args):
@@ -160,32 +107,6 @@ def score_point(rows, t_max: float = 240.0, speed: float = math.nan) -> dict:
     return out
 
 
-def scan(grid: dict, seeds, base: Params | None = None, workers: int = 2, cache=None,
-         t_max: float = 240.0, log=print, fp_seeds=(0, 1, 2)):
-    """Every combination of ``grid`` (key -> list of values): calibrate f_p, run the anchor runs,
-    score. Returns a list of dicts (point, f_p, score...)."""
-    base = base or Params()
-    keys = list(grid)
-    results = []
-    with ProcessPoolExecutor(workers) as pool:
-        for vals in itertools.product(*(grid[k] for k in keys)):
-            point = dict(zip(keys, vals))
-            pb = base.replace(**point)
-            fp, sp = calibrate_f_p_robust(pb, seeds=fp_seeds)
-            rows = run_point(pb.replace(f_p=fp), seeds, pool, cache, t_max)
-            sc = score_point(rows, t_max, sp)
-            res = dict(point, f_p=fp, **sc)
-            results.append(res)
-            if log:
-                log(" ".join(f"{k}={v}" for k, v in point.items())
-                    + f" f_p={fp:.3f} | C {sc['tc_C']:.0f} M {sc['tc_M']:.0f} PS {sc['tc_PS']:.0f} "
-                      f"pMC {sc['p_M_lt_C']:.3g} pMPS {sc['p_M_lt_PS']:.3g} open42 {sc['open42_M']:.2f} "
-                      f"cov15 {sc['cov15_M']:.2f}/{sc['cells15_M']:.2f} covh {sc['cov_half_M']:.2f} "
-                      f"cov8 {sc['cov_08_M']:.2f} vC {sc['v_edge_C']:.1f} r2 {sc['r2_C']:.2f} "
-                      f"rhoPS {sc['rho_PS']:.2f} fail {sc['n_failed']} | pass {sc['n_pass']}/6")
-    return results
-
-
 # ============================================================================ the pipeline study
 def load_study(path, scale: str = "paper") -> dict:
     """The calibration study of ``config/calibration.yaml`` at ``scale`` (a scale's entries
@@ -227,8 +148,10 @@ def run_study_point(point: dict, study: dict, out, log=None, tissue_cache=None) 
     f_p, the score and every run's row as JSON to ``out`` (atomically)."""
     from .atomic import write_json
 
+    from .calibration import calibrate_f_p
+
     pb = Params().replace(**point)
-    fp, sp = calibrate_f_p_robust(pb, seeds=tuple(study.get("fp_seeds", (0, 1, 2))),
+    fp, sp = calibrate_f_p(pb, seeds=tuple(study.get("fp_seeds", (0, 1, 2))),
                                   log=(lambda s: log.info(s)) if log else None)
     rows = run_point(pb.replace(f_p=fp), study["seeds"], None, tissue_cache, float(study["t_max"]))
     sc = score_point(rows, float(study["t_max"]), sp)
