@@ -24,7 +24,7 @@ log = logging.getLogger("woundheal.claims")
 
 PASS, FAIL, NOT_RUN = "PASS", "FAIL", "NOT RUN"
 VERDICTS = (PASS, FAIL, NOT_RUN)
-#: separates a sweep's name from the label of a sensitivity variant of it (``G__fp_cal``)
+#: separates a sweep's name from the label of a sensitivity variant of it (``G__literal``)
 VARIANT_SEP = "__"
 
 META = {cid: dict(panel=panel, tier=tier, figure=fig, statement=st) for cid, panel, tier, fig, st in CATALOGUE}
