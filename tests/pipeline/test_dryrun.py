@@ -40,3 +40,13 @@ def test_paper_dag_dry_run(tmp_path, config):
     assert stats["summarize_point"] == len(table)
     assert stats["summarize_figure"] == len(pipeline.figure_names(config))
     assert "all" in stats and "run_index" in stats
+
+
+def test_report_figures_key_is_accepted(tmp_path):
+    """`--config report_figures=fig1` (workflow/rules/report.smk) passes the config schema and
+    limits the report to that figure's summary."""
+    wd = workdir_with_config(tmp_path)
+    r = snakemake(wd, "-n", "--config", "report_figures=fig1", "--", "report", timeout=600)
+    out = r.stdout + r.stderr
+    assert "summarize_figure" in out and "claims_report" in out
+    assert "results/fig3/summary.nc" not in out

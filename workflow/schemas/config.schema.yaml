@@ -170,6 +170,10 @@ properties:
     default: record
   defaults: {$ref: "#/$defs/params"}
   scene_defaults: {$ref: "#/$defs/scene"}
+  report_figures:
+    description: the figures the claims report reads (`--config report_figures=fig1,fig3`; workflow/rules/report.smk); default from the targets
+    type: [string, array]
+    items: {type: string}
   series_dt:
     description: resampling interval (min) of the time series kept in summaries
     type: number
