@@ -8,6 +8,7 @@ p . (x - c) > 0; every other force as in the full model with v0 = 0.
 """
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -50,15 +51,16 @@ class _SingleCell(Simulation):
         st = single_cell_state(params.A0, params.P0, params.L_max)
         super().__init__(params, seed, state=st, require_wound=False)
 
-    def forces(self, bs, seg):
+    def forces(self, bs, seg, active=True):
         st, ip = self.st, self.ip
         fx = np.zeros(st.capacity)
         fy = np.zeros(st.capacity)
         cell_forces(st.cells, st.cell_n, st.x, st.y, ip["K"], ip["A0"], ip["Gamma"], ip["gamma"], fx, fy)
         _, _, cx, cy = cell_geometry(st.cells, st.cell_n, st.x, st.y)
-        single_cell_protrusion(st.cells, st.cell_n, st.bound, cx, cy, st.x, st.y,
-                               self.direction[0], self.direction[1], ip["f_p"], fx, fy,
-                               self.p.calibration_protrusion == "all")
+        if active:
+            single_cell_protrusion(st.cells, st.cell_n, st.bound, cx, cy, st.x, st.y,
+                                   self.direction[0], self.direction[1], ip["f_p"], fx, fy,
+                                   self.p.calibration_protrusion == "all")
         fnx = np.zeros(st.rx.shape[0])
         fny = np.zeros(st.rx.shape[0])
         if self.substrate_moves:
@@ -92,10 +94,11 @@ def single_cell_speed(params: Params | None = None, seed: int = 0, duration_min:
 
 
 def calibrate_f_p(params: Params, target: float = 15.0, seeds=(0, 1, 2), tol: float = 0.3,
-                         f_start: float | None = None, duration_min: float = 120.0, log=None):
+                  duration_min: float = 120.0, log=None):
     """f_p (uN) at which the isolated cell with fixed polarity crawls at ``target`` um/hr
-    (seed mean of the speed along the polarity, C03), by a safeguarded secant search on
-    log f_p. A run that the model stops (too fast for the step) counts as too fast, so the search
+    (seed mean of the speed along the polarity, C03), by a secant search kept inside the
+    bracket found so far (bisection where the secant leaves it), starting from ``params.f_p``
+    or, when that is not a number, from 1 uN per unit of mobility. A run that the model stops (too fast for the step) counts as too fast, so the search
     goes on below it. Returns (f_p, speed)."""
     from .simulation import SimulationError
 
@@ -106,9 +109,7 @@ def calibrate_f_p(params: Params, target: float = 15.0, seeds=(0, 1, 2), tol: fl
         except SimulationError:
             return math.inf
 
-    if f_start:
-        f0 = f_start
-    elif params.f_p is not None and params.f_p > 0:
+    if params.f_p is not None and params.f_p > 0:
         f0 = params.f_p
     else:  # about the paper's 2 uN per unit of mobility (speed ~ f_p / (mu / m))
         f0 = 1.0 * params.resolved_field("mobility")
@@ -207,6 +208,7 @@ def f_p_key(params: Params) -> str:
     return hashlib.sha256(blob.encode()).hexdigest()[:20]
 
 
+@functools.lru_cache(maxsize=1)
 def _shipped_table() -> dict:
     import json
     from pathlib import Path
@@ -256,6 +258,6 @@ def compute_f_p_entry(params: Params) -> dict:
     (f_p uN, speed um/hr, key, version, inputs)."""
     ref = calibration_reference(params)
     fp, speed = calibrate_f_p(ref.replace(f_p=2.0 * ref.resolved_field("mobility")),
-                                     target=FP_TARGET, seeds=FP_SEEDS)
+                              target=FP_TARGET, seeds=FP_SEEDS)
     return dict(f_p=fp, speed=speed, key=f_p_key(params), version=CALIBRATION_VERSION,
                 inputs={k: getattr(ref, k) for k in CALIBRATION_INPUTS})

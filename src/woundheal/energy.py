@@ -102,11 +102,7 @@ def purse_string_forces(ps_u, ps_v, n_ps, x, y, gamma_ps, fx, fy, anchored_ends=
     angle) but does not reel the junction, and with it the neighbour's wound edge, along the
     wound. Not the gradient of an energy at those vertices; a run of PS cells keeps a continuous
     cable, and a wound covered all round has no ends (unchanged)."""
-    nmax = 0
-    if anchored_ends:
-        for s in range(n_ps):
-            nmax = max(nmax, ps_u[s] + 1, ps_v[s] + 1)
-    deg = np.zeros(nmax, np.int64)
+    deg = np.zeros(max(ps_u[:n_ps].max(), ps_v[:n_ps].max()) + 1 if anchored_ends and n_ps else 0, np.int64)
     if anchored_ends:
         for s in range(n_ps):
             deg[ps_u[s]] += 1

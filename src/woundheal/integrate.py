@@ -281,11 +281,6 @@ def euler_move(n_vert, alive, x, y, fx, fy, mu, dt, rx, ry, fnx, fny, node_fixed
     return dmax
 
 
-def _per_mobility(ip: dict) -> str:
-    m = ip.get("mobility", 1.0)
-    return "" if m == 1.0 else f" (Table 1 friction / mobility {m:g})"
-
-
 def stability_limits(ip: dict, integrator: str, substrate: str, substeps: int = 1) -> dict:
     """Largest stable explicit step (hr) of each stiff linear term, from its relaxation rate
     (explicit Euler on x' = -r x is stable for dt r < 2). Terms:
@@ -305,12 +300,12 @@ def stability_limits(ip: dict, integrator: str, substrate: str, substeps: int = 
         r = ip["k_f"] * (1.0 / mu + (1.0 / mu_s if substrate == "elastic" else 0.0))
         out["bond"] = (2.0 / r * max(substeps, 1),
                        f"adhesion springs k_f = {ip['k_f']:.3g} nN/um with mu = {mu * 3600:.3g} and "
-                       f"mu_s = {mu_s * 3600:.3g} nN s/um{_per_mobility(ip)} (explicit sub-steps)")
+                       f"mu_s = {mu_s * 3600:.3g} nN s/um (explicit sub-steps)")
     if substrate == "elastic":
         out["substrate"] = (2.0 * mu_s / (6.0 * ip["k_s"]),
                             f"substrate springs k_s = {ip['k_s']:.3g} nN/um against node friction "
-                            f"mu_s = {mu_s * 3600:.3g} nN s/um{_per_mobility(ip)}")
+                            f"mu_s = {mu_s * 3600:.3g} nN s/um")
     out["cortex"] = (2.0 * mu / (2.0 * (ip["Gamma"] + 2.0 * ip["K"] * ip["A0"])),
                      f"cell mechanics Gamma = {ip['Gamma']:.3g} nN/um, K = {ip['K']:.3g} nN/um^3 "
-                     f"against mu = {mu * 3600:.3g} nN s/um{_per_mobility(ip)}")
+                     f"against mu = {mu * 3600:.3g} nN s/um")
     return out

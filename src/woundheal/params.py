@@ -240,7 +240,7 @@ class Params:
             R=self.R, AR=self.AR, gamma_ps=self.gamma_ps, k_p=self.k_p, kappa_star=self.kappa_star,
             dt=self.dt / 3600.0, t_max=self.t_max / 60.0, relax_time=self.relax_time / 60.0,
             L_max=self.L_max, L_min=self.L_min, max_step_displacement=self.max_step_displacement,
-            A_extrude=self.extrude_area * self.A0, mobility=m,
+            A_extrude=self.extrude_area * self.A0,
         )
 
     # ------------------------------------------------------------------ I/O

@@ -263,15 +263,12 @@ class Simulation:
                                                st.x, st.y, st.rx, st.ry, fx, fy, Vx, Vy, ip["mu"],
                                                ip["dt"], st.bond_fx, st.bond_fy)
         elif p.integrator == "rigid_bonds":
-            fx, fy, fnx, fny = self.forces(bs, self.seg)
-            dmax = rigid_bond_step(st.n_vert, st.alive, st.bound, st.node, st.l0, st.x, st.y,
-                                   st.rx, st.ry, fx, fy, fnx, fny, st.node_fixed, ip["mu"],
-                                   ip["mu_s"], self.substrate_moves, ip["dt"], st.bond_fx, st.bond_fy)
-            # the alternative to the mobility factor: n - 1 further gradient steps of the
-            # conservative forces alone within the step (S1 Fig step 4, "minimize mechanical
-            # energy"), topology and modes held; the active forces advanced once
-            for _ in range(p.relax_substeps - 1):
-                fx, fy, fnx, fny = self.forces(bs, self.seg, active=False)
+            # relax_substeps > 1 is the alternative to the mobility factor: further gradient steps
+            # of the conservative forces alone within the step (S1 Fig step 4, "minimize
+            # mechanical energy"), topology and modes held; the active forces advance once
+            dmax = 0.0
+            for k in range(p.relax_substeps):
+                fx, fy, fnx, fny = self.forces(bs, self.seg, active=k == 0)
                 dmax = max(dmax, rigid_bond_step(
                     st.n_vert, st.alive, st.bound, st.node, st.l0, st.x, st.y, st.rx, st.ry, fx, fy,
                     fnx, fny, st.node_fixed, ip["mu"], ip["mu_s"], self.substrate_moves, ip["dt"],
