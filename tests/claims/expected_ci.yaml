@@ -4,17 +4,19 @@
 # sub-tests that decide it (`decided_by`) and their numbers with tolerances (`stats`; see
 # tests/claims/ci_pins.py).
 #
-# REGENERATE, do not hand-edit the pins: after a change of the model (e.g. the calibrated reading),
-# run the CI grid once and rewrite this file from it:
+# REGENERATE, do not hand-edit the pins: after any change of the model or of a check, run the CI
+# grid once and rewrite this file from it:
 #     WOUNDHEAL_CLAIMS_CI_DIR=/tmp/claims_ci nice -n 15 pytest tests/claims/test_ci_verdicts.py
 #     python tests/claims/regen_expected.py /tmp/claims_ci
 # The script rewrites verdicts, decided_by and stats from /tmp/claims_ci/results/report/claims.csv
 # (its `scores` column), keeps each reason whose verdict did not change, and marks the others
-# "TODO re-explain (was X, now Y): ..."; the tests fail until a human replaces those with why.
+# "TODO re-explain (was X, now Y): ..."; a claim's test fails while its reason contains "TODO
+# re-explain", so a human writes why.
 #
 # Decided from the CI run of 2026-12-18 (the calibrated reading: mobility 7.5, L_max 6 um, the
-# Evolver T1 rule, f_p = 5.05 uN by C03; docs/model.md "Readings") with the claims code of issue
-# 16. C01, C02 and C03 are calibration claims (chosen on other seeds, not evidence; docs/claims.md).
+# Evolver T1 rule, f_p = 5.05 uN by C03; docs/model.md "Readings") with the claims code of commit
+# 603177c, on the project's shared dev machine (2 cores, 24 GiB, no GPU). C01, C02 and C03 are
+# calibration claims (chosen on other seeds, not evidence; docs/claims.md).
 
 C01:
   verdict: PASS
