@@ -1,4 +1,5 @@
-"""The claims of paper-spec.md section 2 (C01-C87): id, panel, tier, the figure whose runs
+"""The claims of our reading of the paper (paper-spec.md section 2, C01-C87; their tests in
+:mod:`woundheal.claims.spec_tests`): id, panel, tier, the figure whose runs
 the check uses (the report groups by it; "methods" for claims without a simulated figure) and the
 statement, as the spec words it. Generated once from the spec; edit here when the spec changes."""
 

@@ -17,6 +17,7 @@ from typing import Iterable, Sequence
 from ..atomic import atomic_write
 from ._core import FAIL, NOT_RUN, PASS, VERDICTS, ClaimResult, counts, evaluate, load_summaries
 from .catalogue import CALIBRATION_CLAIMS
+from .spec_tests import test_text
 
 #: ``scores`` (last, machine-readable): JSON of the scored sub-tests and their numbers (_core.scores_json)
 #: ``role``: "calibration" for the anchor claims the calibrated reading was chosen on
@@ -124,8 +125,48 @@ def s12_html(rows: Sequence[dict], figures_dir: str | Path | None, link_prefix: 
     return out
 
 
+def scale_note(scale: str | None, spec: dict | None = None) -> str:
+    """What the pipeline's ``scale`` means for the verdicts, in a sentence or three. ``spec``: the
+    scale's entry of ``config/config.yaml`` ``scales`` (its ``held`` parameters and
+    ``max_replicates``), used to name the cap."""
+    if not scale:
+        return ""
+    if scale == "paper":
+        return ("Scale paper: the paper's grids and replicate counts (config/config.yaml). These are the "
+                "replication's verdicts.")
+    spec = spec or {}
+    held = spec.get("held") or {}
+    bits = []
+    if "t_max" in held:
+        bits.append(f"runs stop at t_max = {float(held['t_max']):g} min")
+    if "max_replicates" in spec:
+        bits.append(f"at most {spec['max_replicates']} replicate(s) a point")
+    if "N" in held:
+        bits.append(f"N = {held['N']} cells")
+    if spec.get("grids") or spec.get("thin"):
+        bits.append("grids cut to a few values")
+    how = f" ({'; '.join(bits)})" if bits else ""
+    return (f"Scale {scale}: a reduced run{how}. It shows that the pipeline works; it is not the replication. "
+            "A claim whose statistic the reduction decides (every run it compares censored at t_max, or a "
+            "grid with one value) is NOT RUN and says why; the other verdicts rest on few replicates and "
+            "short runs. The replication's verdicts are those of scale paper (snakemake --profile "
+            "config/profiles/default).")
+
+
+def _test_html(cid: str) -> str:
+    """The spec's test of ``cid`` as a collapsed block (bold markers kept, the rest escaped)."""
+    text = test_text(cid)
+    if not text:
+        return ""
+    body = html.escape(text)
+    parts = body.split("**")
+    body = "".join(f"<b>{x}</b>" if i % 2 else x for i, x in enumerate(parts))
+    return f"<details><summary>spec's test</summary><div class='test'>{body}</div></details>"
+
+
 def to_html(results: Sequence[ClaimResult], figures_dir: str | Path | None = None, link_prefix: str = "..",
-            title: str = "woundheal: the paper's claims against the model", context: str = "") -> str:
+            title: str = "woundheal: the paper's claims against the model", context: str = "",
+            scale: str | None = None, scale_spec: dict | None = None) -> str:
     """The report page. ``link_prefix``: path from the page to ``results/`` (thumbnails link to
     ``<link_prefix>/<figure>/<figure>.png``); ``figures_dir``: the ``results/`` folder, used only to
     say which figures exist."""
@@ -137,9 +178,15 @@ def to_html(results: Sequence[ClaimResult], figures_dir: str | Path | None = Non
            "th{background:#f6f8fa} .v{font-weight:bold;color:#fff;text-align:center;white-space:nowrap}",
            "tr.variant td{background:#fff8c5;font-style:italic} img.thumb{max-width:260px;border:1px solid #ccc}",
            ".stat{font-family:monospace;font-size:12px} h2{margin-top:1.6em}",
+           ".test{white-space:pre-wrap;font-size:12px} .scale{padding:8px 12px;border-left:6px solid #6e7781;background:#f6f8fa}",
+           ".scale.reduced{border-color:#bf8700;background:#fff8c5}",
            "</style></head><body>", f"<h1>{e(title)}</h1>"]
     stamp = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
-    out.append(f"<p>{e(context)} Generated {stamp}. Claims and tests: paper-spec.md section 2; how the checks "
+    note = scale_note(scale, scale_spec)
+    if note:
+        out.append(f"<p class='scale{'' if scale == 'paper' else ' reduced'}'><b>{e(note)}</b></p>")
+    out.append(f"<p>{e(context)} Generated {stamp}. Each claim's statement and the spec's test for it are in "
+               "its row (woundheal.claims.catalogue and woundheal.claims.spec_tests); how the checks "
                "work and where they deviate from the spec's tests: docs/claims.md. A FAIL means the model, as run "
                "here, does not reproduce the claim; the measured numbers are in the row.</p>")
     out.append("<h2>Headline</h2><table><tr><th>tier</th>" + "".join(f"<th>{v}</th>" for v in VERDICTS) + "<th>total</th></tr>")
@@ -189,7 +236,7 @@ def to_html(results: Sequence[ClaimResult], figures_dir: str | Path | None = Non
             cls = " class='variant'" if r.variant else ""
             label = (e(r.id) + (f"<br>sensitivity variant: {e(r.variant)}" if r.variant else "")
                      + ("<br><i>used for calibration</i>" if r.id in CALIBRATION_CLAIMS else ""))
-            out.append(f"<tr{cls}><td>{label}</td><td>{r.tier}</td><td>{e(r.panel)}</td><td>{e(r.statement)}</td>"
+            out.append(f"<tr{cls}><td>{label}</td><td>{r.tier}</td><td>{e(r.panel)}</td><td>{e(r.statement)}{_test_html(r.id)}</td>"
                        f"<td class='v' style='background:{COLOURS.get(r.verdict, '#888')}'>{e(r.verdict)}</td>"
                        f"<td class='stat'>{e(r.statistic)}</td><td>{e(r.threshold)}</td><td>{e(str(r.n))}</td>"
                        f"<td>{_p(r.p)}</td><td>{e(r.note)}</td></tr>")
@@ -199,22 +246,28 @@ def to_html(results: Sequence[ClaimResult], figures_dir: str | Path | None = Non
 
 
 def write_report(results: Sequence[ClaimResult], out_dir: str | Path, figures_dir: str | Path | None = None,
-                 link_prefix: str = "..", context: str = "") -> dict:
+                 link_prefix: str = "..", context: str = "", scale: str | None = None,
+                 scale_spec: dict | None = None) -> dict:
     """Write ``claims.csv`` and ``index.html`` to ``out_dir`` (atomically); returns their paths."""
     out_dir = Path(out_dir)
     return dict(csv=_atomic_write(out_dir / "claims.csv", to_csv(results)),
-                html=_atomic_write(out_dir / "index.html", to_html(results, figures_dir, link_prefix, context=context)))
+                html=_atomic_write(out_dir / "index.html", to_html(results, figures_dir, link_prefix, context=context,
+                                                                    scale=scale, scale_spec=scale_spec)))
 
 
 def build_report(results_dir: str | Path = "results", out_dir: str | Path | None = None,
-                 figures: Iterable[str] | None = None, context: str = "") -> list[ClaimResult]:
+                 figures: Iterable[str] | None = None, context: str = "", scale: str | None = None,
+                 scale_spec: dict | None = None) -> list[ClaimResult]:
     """Evaluate every claim on the figure summaries under ``results_dir`` (whichever exist, or
-    ``figures``) and write the report to ``out_dir`` (default ``results_dir/report``)."""
+    ``figures``) and write the report to ``out_dir`` (default ``results_dir/report``). ``scale``,
+    ``scale_spec``: the pipeline's scale and its ``scales`` entry, named in the headline
+    (:func:`scale_note`)."""
     results_dir = Path(results_dir)
     out_dir = Path(out_dir) if out_dir is not None else results_dir / "report"
     data = load_summaries(results_dir, figures)
     rows = evaluate(data)
     prefix = os.path.relpath(results_dir, out_dir)
     write_report(rows, out_dir, figures_dir=results_dir, link_prefix=prefix,
-                 context=context or f"Figure summaries read: {', '.join(sorted(data)) or 'none'}.")
+                 context=context or f"Figure summaries read: {', '.join(sorted(data)) or 'none'}.",
+                 scale=scale, scale_spec=scale_spec)
     return rows
