@@ -71,19 +71,11 @@ C02:
   - median t_c
   - open at 42 min
   stats:
-    'median t_c: t_max':
-      value: .nan
-      rel: 0.05
-      abs: 0.001
     'median t_c: #0':
       value: 114.0
       rel: 0.05
       abs: 0.001
     'median t_c: #1':
-      value: 0.0
-      rel: 0.05
-      abs: 0.001
-    'median t_c: #2':
       value: 5.0
       rel: 0.05
       abs: 0.001

@@ -37,7 +37,9 @@ def c02(s):
     tmax = t_max_of(g)
     # with half or more of the runs censored the median is only known to be >= t_max: outside
     # [45, 120] when t_max >= 120 (a defined FAIL), undefined when the cap is lower
-    txt = f"{fmt(med)} min ({cens} of {len(v)} censored at t_max = {fmt(tmax)})"
+    # (no run censored: the figure summary does not say what the cap was, and nothing needs it)
+    txt = (f"{fmt(med)} min ({cens} of {len(v)} censored at t_max = {fmt(tmax)})" if cens
+           else f"{fmt(med)} min (none of {len(v)} censored)")
     if len(v) and 2 * cens >= len(v):
         # (the simulated end time carries the float sum of the steps: 119.99999999999343 is 120)
         ok = False if (tmax >= 120.0 or np.isclose(tmax, 120.0, rtol=1e-9, atol=0)) else None
