@@ -46,15 +46,26 @@ series_dt: 0.6
 # Real microscopy time-lapses (issue 6; docs/tracker.md, "Pipeline"; target `s12`): every
 # sub-folder of `data` is one dataset, listed when the workflow is parsed, tracked by rule
 # track_wound into results/tracker/<dataset>/ and drawn by render_s12 beside the simulated A(t)
-# of Fig 1G in units of tau (results/s12/). A relative `data` is taken from the repository root;
-# a missing folder means no tracker jobs (logged). Runs at every scale (about a minute in all,
-# independent of the scale). `options`: track_dataset keywords for every dataset; `datasets`:
-# per sub-folder, from its README (times in minutes; `frames` picks frames from several files).
+# of Fig 1G in units of tau (results/s12/). A relative `data` is taken from the repository root.
+# Default: the example shipped with the package (one 11-frame series, 2.1 MB, its README gives
+# provenance and licence); the larger shared set (three datasets) is one switch away:
+#   --config tracker='{data: ../shared/data/wound_images}'
+# A `data` folder that does not exist stops the workflow naming tracker/data; `enabled: false`
+# switches the tracker and S12 off. Runs at every scale (5 s for the example, about a minute
+# for the shared set, independent of the scale). `options`: track_dataset keywords for every
+# dataset; `datasets`: per sub-folder, from its README (times in minutes; `frames` picks frames
+# from several files); entries for folders that `data` does not hold are not used, so the
+# example's and the shared set's live side by side here.
 tracker:
   enabled: true
-  data: ../shared/data/wound_images
+  data: src/woundheal/data/example_wound
   options: {bin: 1}
   datasets:
+    nu_scratchanalyseg_brightfield_bin2:   # the shipped example: the series below, 2 x 2 averaged
+      label: "NU brightfield scratch (1 h, 2x2 averaged)"
+      interval: 60
+      modality: brightfield
+    # ../shared/data/wound_images
     nu_scratchanalyseg_brightfield:     # 11 frames 1 h apart (README); pixel size not stated
       label: "NU brightfield scratch (1 h)"
       interval: 60

@@ -41,7 +41,8 @@ def test_discover_lists_subfolders_with_options(tmp_path):
            "datasets": {"b_series": {"interval": 60, "label": "B"},
                         "a_stack": {"input": "s.tif", "modality": "phase"},
                         "gone": {"interval": 5}}}
-    found, msgs = tds.discover(cfg, ROOT)
+    info = []
+    found, msgs = tds.discover(cfg, ROOT, info=info)
     assert list(found) == ["a_stack", "b_series"]
     b = found["b_series"]
     assert b.input == str(tmp_path / "b_series") and b.files == [str(tmp_path / "b_series" / "f1.png")]
@@ -50,16 +51,31 @@ def test_discover_lists_subfolders_with_options(tmp_path):
     assert found["a_stack"].options == {"bin": 2, "modality": "phase"}
     json.dumps(b.params())  # goes into Snakemake params
     text = "\n".join(msgs)
-    assert "no_images" in text and "dropped" in text and "gone" in text and ".hidden" not in text
+    assert "no_images" in text and "dropped" in text and "gone" not in text and ".hidden" not in text
+    # not problems: what is tracked, and the entries for folders this data folder lacks
+    assert "2 dataset(s)" in info[0] and "a_stack, b_series" in info[0] and "gone" in info[1]
 
 
-def test_discover_missing_folder_means_no_jobs(tmp_path):
-    found, msgs = tds.discover({"data": str(tmp_path / "absent")}, ROOT)
-    assert found == {} and len(msgs) == 1 and "not found" in msgs[0] and "absent" in msgs[0]
-    assert tds.discover({"enabled": False}, ROOT)[0] == {}
-    # relative folders are taken from the repository root, wherever the workflow runs
+def test_discover_missing_folder_is_an_error_naming_the_key(tmp_path):
+    for data, what in ((tmp_path / "absent", "does not exist"), (tmp_path / "f.txt", "is not a folder")):
+        if what == "is not a folder":
+            data.write_text("x")
+        with pytest.raises(tds.TrackerConfigError, match="tracker/data") as e:
+            tds.discover({"data": str(data)}, ROOT)
+        assert str(data) in str(e.value) and what in str(e.value) and "enabled: false" in str(e.value)
+    # a relative path is reported resolved and as configured
+    with pytest.raises(ValueError, match=r"tracker/data.*'\.\./no/such/folder'"):
+        tds.discover({"data": "../no/such/folder"}, ROOT)
+    # switched off: no tracker, whatever the folder
+    assert tds.discover({"enabled": False, "data": str(tmp_path / "absent")}, ROOT)[0] == {}
+    # an existing folder without datasets is not an error: no jobs, said so
+    (tmp_path / "empty").mkdir()
+    found, msgs = tds.discover({"data": str(tmp_path / "empty")}, ROOT)
+    assert found == {} and "no datasets" in msgs[-1]
+    # relative folders are taken from the repository root, wherever the workflow runs; the
+    # default is the example shipped with the package
     assert tds.data_folder({"data": "../x/y"}, ROOT) == ROOT.parent / "x" / "y"
-    assert tds.data_folder({}, ROOT) == ROOT.parent / "shared" / "data" / "wound_images"
+    assert tds.data_folder({}, ROOT) == ROOT / "src" / "woundheal" / "data" / "example_wound"
 
 
 def test_discover_rejects_unknown_key_naming_it(tmp_path):
@@ -249,9 +265,27 @@ def test_dry_run_lists_one_track_job_per_dataset(wound_images, tmp_path):
     assert jobs["track_wound"] == n_sets and jobs["render_s12"] == 1 and jobs["claims_report"] == 1
 
 
-def test_dry_run_without_data_has_no_tracker_jobs(tmp_path):
+def test_dry_run_default_tracks_the_shipped_example(tmp_path):
+    """A fresh clone without ../shared: the repository's config tracks the shipped example."""
+    from woundheal.tracker.example import EXAMPLE_DATASET
+
+    wd = workdir_with_config(tmp_path)
+    r = snakemake(wd, "-n", "--config", "scale=tiny", "--", "s12", timeout=300)
+    jobs = _job_counts(r.stdout)
+    assert jobs["track_wound"] == 1 and jobs["render_s12"] == 1, jobs
+    assert f"results/tracker/{EXAMPLE_DATASET}" in r.stdout
+    assert "src/woundheal/data/example_wound" in r.stdout + r.stderr  # the info line says from where
+
+
+def test_dry_run_with_missing_data_folder_stops_naming_the_key(tmp_path):
     wd = workdir_with_config(tmp_path, extra=f"tracker:\n  data: {tmp_path / 'no_such_folder'}\n")
-    r = snakemake(wd, "-n", "--configfile", "extra.yaml", "--config", "scale=tiny", timeout=300)
+    r = snakemake(wd, "-n", "--configfile", "extra.yaml", "--config", "scale=tiny", timeout=300,
+                  check=False)
+    out = r.stdout + r.stderr
+    assert r.returncode != 0 and "tracker/data" in out and str(tmp_path / "no_such_folder") in out
+    assert "Job stats" not in out
+    # switched off instead: no tracker jobs, the rest of the DAG unchanged
+    (tmp_path / "off.yaml").write_text(f"tracker:\n  enabled: false\n  data: {tmp_path / 'no_such_folder'}\n")
+    r = snakemake(wd, "-n", "--configfile", "off.yaml", "--config", "scale=tiny", timeout=300)
     jobs = _job_counts(r.stdout)
     assert "track_wound" not in jobs and "render_s12" not in jobs and jobs["claims_report"] == 1
-    assert "no_such_folder not found: no tracker jobs" in r.stdout + r.stderr

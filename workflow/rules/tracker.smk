@@ -3,7 +3,11 @@
 # (area.csv, wound.nc, fit.json, plot, overlays, masks); render_s12 draws every dataset's A(t)/A(0)
 # against t/tau beside the default simulated wounds of Fig 1G (k_p = 0, 4, 1000), tau fitted the
 # same way (woundheal.tracker.fit), and writes the numbers to results/s12/s12.csv for the report.
-# No data folder, or no datasets in it: no tracker jobs and no S12 figure in `all` (logged).
+# The default data folder is the example shipped with the package (src/woundheal/data/
+# example_wound: one 11-frame series, about 5 s); ../shared/data/wound_images is the larger set
+# (--config tracker='{data: ../shared/data/wound_images}'). A data folder that does not exist
+# stops the workflow at parse time naming tracker/data; tracker/enabled: false switches S12 off;
+# a folder without datasets gives no tracker jobs and no S12 figure in `all` (logged).
 # The tracker runs at every scale: it has no simulation knob, its results do not depend on the
 # scale (built once, reused), and the three shared datasets take about a minute.
 import os
@@ -14,9 +18,15 @@ from snakemake.logging import logger as _tlogger
 from woundheal import cluster as _tcluster
 from woundheal.tracker import datasets as _tds
 
-TRACK, _TRACK_MSGS = _tds.discover(config.get("tracker"), workflow.basedir)
+_TRACK_INFO = []
+try:
+    TRACK, _TRACK_MSGS = _tds.discover(config.get("tracker"), workflow.basedir, info=_TRACK_INFO)
+except ValueError as e:  # TrackerConfigError (tracker/data), unknown keys: the message names the key
+    raise WorkflowError(str(e))
 for _m in _TRACK_MSGS:
     _tlogger.warning(_m)
+for _m in _TRACK_INFO:
+    _tlogger.info(_m)
 #: the simulated side of S12: Fig 1G's default wound, k_p = 0, 4, 1000 (sweep G)
 S12_SIMULATED = "results/fig1/summary.nc" if "fig1" in FIGURES else None
 S12_OUTPUTS = ["results/s12/s12.png", "results/s12/s12.pdf", "results/s12/s12.csv"]

@@ -135,7 +135,7 @@ properties:
     additionalProperties: false
     properties:
       enabled: {type: boolean, default: true}
-      data: {description: folder whose sub-folders are the datasets (relative = from the repository root), type: string, default: ../shared/data/wound_images}
+      data: {description: "folder whose sub-folders are the datasets (relative = from the repository root; default the shipped example; must exist unless enabled is false)", type: string, default: src/woundheal/data/example_wound}
       options: {$ref: "#/$defs/tracker_options"}
       datasets:
         type: object

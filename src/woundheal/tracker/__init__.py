@@ -6,16 +6,18 @@ Modules: ``io`` (frames in, files out), ``segment`` (per-frame texture segmentat
 ``track`` (following the wound), ``fit`` (exponential closure fit), ``overlay`` (pictures),
 ``synthetic`` (rendering frames with a known wound area, incl. simulator trajectories),
 ``pipeline`` (the above wired together), ``datasets`` (the Snakemake side: datasets of a
-configured folder, the rule's call). Method and parameter choices: docs/tracker.md.
+configured folder, the rule's call), ``example`` (the shipped example time-lapse:
+``example_dataset()``). Method and parameter choices: docs/tracker.md.
 """
 __all__ = ["track_dataset", "track_frames", "TrackOptions", "WoundTracker", "TrackerInputError",
-           "open_frames", "render_trajectory_frames"]
+           "open_frames", "render_trajectory_frames", "example_data", "example_dataset"]
 
 # Lazy: `import woundheal.tracker.datasets` (the workflow, at parse time) and
 # `woundheal.tracker.fit` (the S12 figure) must not pay for scipy.ndimage / scikit-image.
 _WHERE = {"track_dataset": "pipeline", "track_frames": "pipeline", "TrackOptions": "track",
           "WoundTracker": "track", "TrackerInputError": "io", "open_frames": "io",
-          "render_trajectory_frames": "synthetic"}
+          "render_trajectory_frames": "synthetic", "example_data": "example",
+          "example_dataset": "example"}
 
 
 def __getattr__(name):

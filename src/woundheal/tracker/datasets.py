@@ -6,17 +6,21 @@ The ``tracker:`` section of config/config.yaml::
 
     tracker:
       enabled: true
-      data: ../shared/data/wound_images   # relative paths: from the repository root
+      data: src/woundheal/data/example_wound   # relative paths: from the repository root
       options: {bin: 1}                   # track_dataset keywords for every dataset
       datasets:                           # per dataset (= sub-folder name), from its README
-        nu_scratchanalyseg_brightfield: {interval: 60, modality: brightfield}
+        nu_scratchanalyseg_brightfield_bin2: {interval: 60, modality: brightfield}
       exclude: []
 
 Every non-hidden sub-folder of ``data`` is one dataset, listed when the workflow is parsed (so a
-new folder is a new job); ``datasets`` only adds options. ``input`` (a file or sub-folder inside
-the dataset folder) or ``frames`` (a list of ``"file"`` / ``"file[k]"`` entries, for a series
-split over several stacks) say what to read when it is not the folder itself. A missing
-``data`` folder, or one without datasets, gives no tracker jobs and a message saying so.
+new folder is a new job); ``datasets`` only adds options (entries for folders that ``data``
+does not hold are unused, so one config can name the datasets of several data folders).
+``input`` (a file or sub-folder inside the dataset folder) or ``frames`` (a list of ``"file"`` /
+``"file[k]"`` entries, for a series split over several stacks) say what to read when it is not
+the folder itself. The default ``data`` is the example shipped with the package
+(:mod:`woundheal.tracker.example`). A ``data`` folder that does not exist is an error
+(:class:`TrackerConfigError`, naming ``tracker/data`` and the path) unless the tracker is off
+(``enabled: false``); an existing one without datasets gives no tracker jobs and a message.
 """
 from __future__ import annotations
 
@@ -29,8 +33,8 @@ from typing import Mapping
 
 from .io import FRAME_PICK, IMAGE_EXTENSIONS
 
-__all__ = ["TrackedDataset", "discover", "data_folder", "track_configured", "TRACK_KEYWORDS",
-           "DATASET_KEYS", "NAME_PATTERN"]
+__all__ = ["TrackedDataset", "TrackerConfigError", "discover", "data_folder", "track_configured",
+           "TRACK_KEYWORDS", "DATASET_KEYS", "NAME_PATTERN", "DEFAULT_DATA"]
 
 log = logging.getLogger(__name__)
 
@@ -42,6 +46,13 @@ TRACK_KEYWORDS = ("pixel_size", "interval", "times", "channel", "bin", "overlays
 DATASET_KEYS = ("input", "frames", "label", "skip")
 #: dataset names become Snakemake wildcards and folder names under results/tracker/
 NAME_PATTERN = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
+#: default ``tracker/data``, from the repository root: the example shipped with the package
+#: (woundheal.tracker.example.example_data() is the same folder in an installed package)
+DEFAULT_DATA = "src/woundheal/data/example_wound"
+
+
+class TrackerConfigError(ValueError):
+    """A ``tracker:`` setting that cannot work (the message names the key)."""
 
 
 @dataclass(frozen=True)
@@ -66,7 +77,7 @@ def data_folder(tracker_config: Mapping | None, root) -> Path:
     """The configured data folder; a relative one is taken from ``root`` (the repository)."""
     import os
 
-    p = Path(str((tracker_config or {}).get("data", "../shared/data/wound_images"))).expanduser()
+    p = Path(str((tracker_config or {}).get("data", DEFAULT_DATA))).expanduser()
     return p if p.is_absolute() else Path(os.path.normpath(Path(root).absolute() / p))
 
 
@@ -83,13 +94,18 @@ def _check_keys(where: str, d: Mapping, allowed) -> None:
         raise ValueError(f"config: {where}: unknown key(s) {', '.join(bad)}; valid: {', '.join(allowed)}")
 
 
-def discover(tracker_config: Mapping | None, root) -> tuple[dict[str, TrackedDataset], list[str]]:
+def discover(tracker_config: Mapping | None, root, info: list | None = None,
+             ) -> tuple[dict[str, TrackedDataset], list[str]]:
     """(``{name: TrackedDataset}``, messages) for the ``tracker:`` config section.
 
     Datasets are the sub-folders of the data folder (sorted by name), minus ``exclude`` and
     entries with ``skip: true``. Messages say why there are none or why one was left out; the
     workflow logs them. Unknown keys raise ValueError naming them (the schema catches them
-    first in the workflow).
+    first in the workflow); a data folder that does not exist raises
+    :class:`TrackerConfigError` naming ``tracker/data`` and the path (``enabled: false`` is the
+    way to have no tracker). ``info``, if given, receives notes that are not problems: which
+    datasets are tracked from where, and the ``datasets`` entries this data folder does not
+    hold (the repository's config names those of the example and of ../shared).
     """
     cfg = dict(tracker_config or {})
     msgs: list[str] = []
@@ -102,13 +118,16 @@ def discover(tracker_config: Mapping | None, root) -> tuple[dict[str, TrackedDat
         _check_keys(f"tracker/datasets/{name}", d or {}, TRACK_KEYWORDS + DATASET_KEYS)
     folder = data_folder(cfg, root)
     if not folder.is_dir():
-        return {}, [f"tracker: data folder {folder} not found: no tracker jobs, no S12 figure "
-                    "(set tracker/data in config/config.yaml)"]
+        what = "is not a folder" if folder.exists() else "does not exist"
+        raw = str(cfg.get("data", DEFAULT_DATA))
+        raise TrackerConfigError(
+            f"config: tracker/data: folder {folder} {what} (tracker/data = {raw!r}, relative "
+            f"to {Path(root).absolute()}). Set tracker/data to a folder whose sub-folders are "
+            f"the datasets (default: the shipped example, {DEFAULT_DATA}), or switch the tracker "
+            "and S12 off with tracker/enabled: false")
     exclude = set(cfg.get("exclude") or [])
     found = sorted(p.name for p in folder.iterdir() if p.is_dir() and not p.name.startswith("."))
-    for name in sorted(set(per) - set(found)):
-        msgs.append(f"tracker: tracker/datasets/{name} is configured but {folder / name} does not "
-                    "exist; ignored")
+    unused = sorted(set(per) - set(found))
     out: dict[str, TrackedDataset] = {}
     for name in found:
         d = dict(per.get(name) or {})
@@ -140,8 +159,15 @@ def discover(tracker_config: Mapping | None, root) -> tuple[dict[str, TrackedDat
                 continue
         out[name] = TrackedDataset(name, str(base), inp, list(dict.fromkeys(files)), opts,
                                    str(d.get("label") or name))
-    if not out and not msgs:
+    if not out:
         msgs.append(f"tracker: no datasets (sub-folders) in {folder}: no tracker jobs, no S12 figure")
+    if info is not None:
+        if out:
+            info.append(f"tracker: {len(out)} dataset(s) from {folder} (tracker/data): "
+                        f"{', '.join(out)}")
+        if unused:
+            info.append(f"tracker: tracker/datasets entries without a sub-folder there, not "
+                        f"used: {', '.join(unused)}")
     return out, msgs
 
 
