@@ -140,6 +140,19 @@ def measured(results: Path) -> list[str]:
           for b in sorted((results / "benchmarks" / "summarize").glob("*.tsv"))]
     if sm:
         lines.append(f"  {len(sm)} point-summary jobs: median wall {statistics.median(sm):.1f} s")
+    # every job's own wall time (Snakemake benchmark: files), summed: the workflow's wall time on
+    # c cores is about this sum / c when the cores are kept busy (the greedy scheduler does)
+    by_rule: dict[str, float] = {}
+    for b in (results / "benchmarks").rglob("*.tsv"):
+        rows = b.read_text().splitlines()
+        if len(rows) > 1:
+            rule = b.relative_to(results / "benchmarks").parts[0]
+            by_rule[rule] = by_rule.get(rule, 0.0) + float(rows[1].split("\t")[0])
+    if by_rule:
+        tot = sum(by_rule.values())
+        parts = ", ".join(f"{k} {v / 60:.1f}" for k, v in sorted(by_rule.items(), key=lambda kv: -kv[1]))
+        lines.append(f"  sum of job wall times {tot / 60:.1f} min ({parts} min): about "
+                     f"{tot / 120:.1f} min of wall time on 2 busy cores")
     return lines
 
 
