@@ -10,9 +10,21 @@
 #   snakemake -j2 videos              # S1-S6 Video (results/videos/s1.mp4 ...; video_s1 ... for one)
 #   snakemake s12                     # real time-lapses tracked (results/tracker/) beside the simulated A(t)
 # The logic lives in woundheal.pipeline (tested without Snakemake); see docs/pipeline.md.
+import os
+
 from snakemake.utils import min_version
 
 min_version("9.0")
+
+# a YAML error in config/config.yaml as one line naming the file and line (Snakemake names neither)
+from woundheal.pipeline import ConfigError, read_config_file
+
+if os.path.exists("config/config.yaml"):
+    try:
+        read_config_file("config/config.yaml")
+    except ConfigError as e:
+        raise WorkflowError(f"config: {e}")
+
 
 configfile: "config/config.yaml"
 

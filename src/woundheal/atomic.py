@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import os
 import socket
+import tempfile
 from pathlib import Path
 from typing import Callable
 
@@ -24,6 +25,28 @@ def atomic_write(path, writer: Callable[[Path], None]) -> Path:
             tmp.unlink()
         raise
     return path
+
+
+def output_problem(path) -> str | None:
+    """Why :func:`atomic_write` could not write ``path``, or None: checked before a command
+    computes anything, so that a long run does not end in a PermissionError. ``path`` must not be
+    a folder, and its nearest existing ancestor (the missing folders are created on writing) must
+    be a folder in which a file can be created (tried: a probe file is made and removed)."""
+    path = Path(path)
+    try:
+        if path.is_dir():
+            return f"{path}: is a folder, not a file name"
+        folder = path.parent
+        while not folder.exists():
+            folder = folder.parent
+        if not folder.is_dir():
+            return f"{path}: {folder} is not a folder"
+        fd, probe = tempfile.mkstemp(prefix=f".{path.name}.probe-", dir=folder)
+    except OSError as e:
+        return f"{path}: cannot write there ({e.strerror or e})"
+    os.close(fd)
+    os.unlink(probe)
+    return None
 
 
 def write_json(obj, path) -> Path:

@@ -263,13 +263,21 @@ class Params:
 
     @classmethod
     def from_yaml(cls, path) -> "Params":
-        import yaml
-
-        with open(path) as fh:
-            d = yaml.safe_load(fh) or {}
-        if not isinstance(d, dict):
-            raise ParamError(f"{path}: a parameter file must be a mapping of key: value")
-        return cls.from_dict(d)
+        """Overrides from a YAML file of ``key: value`` (empty = the defaults). A bad file, key or
+        value raises ParamError naming the file and the key's line."""
+        d, lines = read_yaml_mapping(path, "a parameter file")
+        for k, v in d.items():
+            where = f"{path} line {lines[k]}" if k in lines else f"{path}"
+            if k not in _FIELDS:
+                raise ParamError(f"{where}: {_unknown_msg(str(k))}")
+            try:
+                _check(_FIELDS[k], _coerce(k, v))
+            except ParamError as e:
+                raise ParamError(f"{where}: {e}") from None
+        try:  # what only the whole set can violate (L_min against L_max)
+            return cls.from_dict(d)
+        except ParamError as e:
+            raise ParamError(f"{path}: {e}") from None
 
     def to_yaml(self, path) -> None:
         import yaml
@@ -287,6 +295,58 @@ class Params:
 
 FIELD_INFO: dict[str, dict] = {f.name: dict(f.metadata, default=f.default, type=f.type)
                                for f in fields(Params)}
+_FIELDS = {f.name: f for f in fields(Params)}
+
+
+def read_yaml_mapping(path, what: str = "a YAML file") -> tuple[dict, dict]:
+    """``(mapping, line of each top-level key)`` of a YAML file of ``key: value`` (an empty file
+    is ``{}``). Every problem raises ParamError as one line naming the file, and the line for a
+    syntax error or a duplicated key: no such file, a folder, not UTF-8 text, YAML syntax, not a
+    mapping, a top-level key given twice (YAML itself would keep the last silently)."""
+    import yaml
+
+    try:
+        with open(path, encoding="utf-8") as fh:
+            text = fh.read()
+    except FileNotFoundError:
+        raise ParamError(f"{path}: no such file") from None
+    except IsADirectoryError:
+        raise ParamError(f"{path}: is a folder, not {what}") from None
+    except UnicodeDecodeError as e:
+        raise ParamError(f"{path}: not a text file (byte {e.start} is not UTF-8)") from None
+    except OSError as e:
+        raise ParamError(f"{path}: cannot read ({e.strerror or e})") from None
+    try:
+        node = yaml.compose(text, Loader=yaml.SafeLoader)
+        data = yaml.safe_load(text)
+    except yaml.MarkedYAMLError as e:
+        mark = e.problem_mark or e.context_mark
+        where = f"{path} line {mark.line + 1}" if mark else str(path)
+        ctx = ""
+        if e.context:
+            ctx = f" ({e.context}"
+            if e.context_mark and (not mark or e.context_mark.line != mark.line):
+                ctx += f" from line {e.context_mark.line + 1}"
+            ctx += ")"
+        raise ParamError(f"{where}: YAML syntax: {e.problem or e}{ctx}") from None
+    except yaml.YAMLError as e:
+        raise ParamError(f"{path}: YAML: {' '.join(str(e).split())}") from None
+    if data is None:
+        return {}, {}
+    if not isinstance(data, dict) or not isinstance(node, yaml.MappingNode):
+        raise ParamError(f"{path}: {what} must be a mapping of key: value, "
+                         f"not a {type(data).__name__}")
+    keys = [(k.value if isinstance(k, yaml.ScalarNode) else None, k.start_mark.line + 1)
+            for k, _ in node.value]
+    first = {}
+    for name, line in keys:
+        if name is not None and name in first:
+            raise ParamError(f"{path} line {line}: key '{name}' given twice (first on line {first[name]})")
+        first.setdefault(name, line)
+    # a parsed key's line is that of its text (none for a key from a YAML merge `<<`, or a
+    # non-string one such as `yes`, parsed as True)
+    lines = {k: first[str(k)] for k in data if type(k) in (str, int) and str(k) in first}
+    return data, lines
 
 
 def _unknown_msg(key: str) -> str:
@@ -374,6 +434,10 @@ def load_params(config: str | None = None, sets: list[str] | None = None) -> Par
         k, v = s.split("=", 1)
         k = k.strip()
         if k not in FIELD_INFO:
-            raise ParamError(_unknown_msg(k))
+            raise ParamError(f"--set {s}: {_unknown_msg(k)}")
+        try:
+            _check(_FIELDS[k], _coerce(k, v))
+        except ParamError as e:
+            raise ParamError(f"--set {s}: {e}") from None
         changes[k] = v
     return p.replace(**changes)

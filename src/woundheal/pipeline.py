@@ -40,7 +40,7 @@ from typing import Any, Iterable, Mapping
 from .params import CALIBRATION_VERSION
 
 __all__ = [
-    "load_config", "check_config", "figure_names", "sweeps_of", "sweep_points", "point_params",
+    "load_config", "read_config_file", "validate_config", "check_config", "figure_names", "sweeps_of", "sweep_points", "point_params",
     "canonical_params", "run_id", "seed_for", "expand_grid", "run_table", "replicate_chunks",
     "run_point", "model_errors", "summarize_run", "summarize_point", "summarize_figure", "read_summary",
     "write_summary", "render_figure", "SCENE_KEYS", "SERIES",
@@ -84,16 +84,112 @@ def repo_root() -> Path:
 
 def load_config(path=None, overrides: Mapping | None = None) -> dict:
     """The pipeline config (default ``config/config.yaml``), recursively updated with
-    ``overrides`` the way Snakemake merges ``--configfile``/``--config``; checked."""
-    import yaml
-
+    ``overrides`` the way Snakemake merges ``--configfile``/``--config``; checked against the
+    schema (:func:`validate_config`) and :func:`check_config`."""
     path = Path(path) if path else repo_root() / "config" / "config.yaml"
-    with open(path) as fh:
-        cfg = yaml.safe_load(fh)
+    cfg = read_config_file(path)
     if overrides:
         _update(cfg, overrides)
+    if (repo_root() / SCHEMA).is_file():  # a checkout (the schema is not package data)
+        validate_config(cfg)
     check_config(cfg)
     return cfg
+
+
+def read_config_file(path) -> dict:
+    """A YAML config file as a dict; a missing or unreadable file, a YAML syntax error or a
+    top-level key given twice raises :class:`ConfigError`, one line naming the file and line
+    (the Snakefile calls this on ``config/config.yaml`` before Snakemake reads it, whose own
+    message names neither)."""
+    from .params import ParamError, read_yaml_mapping
+
+    try:
+        return read_yaml_mapping(path, "a config file")[0]
+    except ParamError as e:
+        raise ConfigError(str(e)) from None
+
+
+SCHEMA = "workflow/schemas/config.schema.yaml"
+
+
+def validate_config(config, schema=None) -> None:
+    """``config`` against the workflow's JSON schema (default ``workflow/schemas/
+    config.schema.yaml`` of this checkout; a path or the loaded schema). The first error raises
+    :class:`ConfigError` as one line naming the key (its path), the value and what is allowed:
+    the range, the choices or the known keys (with a close match), and the key's description.
+    Snakemake's own ``validate`` (which also fills in the defaults) prints the whole schema for
+    an unknown top-level key; the workflow calls this first."""
+    import jsonschema
+    import yaml
+
+    if schema is None:
+        schema = repo_root() / SCHEMA
+    if not isinstance(schema, Mapping):
+        with open(schema) as fh:
+            schema = yaml.safe_load(fh)
+    validator = jsonschema.validators.validator_for(schema)(schema)
+    err = jsonschema.exceptions.best_match(validator.iter_errors(config))
+    if err is not None:
+        raise ConfigError(_schema_message(err))
+
+
+def _allowed_range(s: Mapping) -> str:
+    lo = ("[", s["minimum"]) if "minimum" in s else ("(", s["exclusiveMinimum"]) if "exclusiveMinimum" in s else None
+    hi = (s["maximum"], "]") if "maximum" in s else (s["exclusiveMaximum"], ")") if "exclusiveMaximum" in s else None
+    if lo and hi:
+        return f"{lo[0]}{lo[1]}, {hi[0]}{hi[1]}"
+    if lo:
+        return f"{'>=' if lo[0] == '[' else '>'} {lo[1]}"
+    if hi:
+        return f"{'<=' if hi[1] == ']' else '<'} {hi[0]}"
+    return ""
+
+
+def _schema_message(e) -> str:
+    """One line for a jsonschema ValidationError (see :func:`validate_config`)."""
+    import difflib
+    import re
+
+    path = "/".join(str(p) for p in e.absolute_path)
+    s = e.schema if isinstance(e.schema, Mapping) else {}
+    inst = e.instance
+    shown = repr(inst) if len(repr(inst)) <= 60 else repr(inst)[:57] + "..."
+    desc = " ".join(str(s.get("description", "")).split())
+    about = f" ({desc})" if desc else ""
+
+    def unknown(key, allowed, patterns=()):
+        close = difflib.get_close_matches(str(key), list(allowed), n=3)
+        hint = f"; did you mean {', '.join(close)}?" if close else ""
+        known = ", ".join(map(str, allowed)) or "none"
+        if patterns:
+            known += "; or a key matching " + ", ".join(patterns)
+        return f"{path + '/' if path else ''}{key}: unknown key{hint} (allowed here: {known})"
+
+    if "propertyNames" in e.relative_schema_path:  # a key, checked as a value
+        if e.validator == "enum":
+            return unknown(inst, s["enum"])
+        return f"{path + '/' if path else ''}{inst}: key not allowed here ({e.message})"
+    where = path or "config"
+    if e.validator == "additionalProperties" and s.get("additionalProperties") is False:
+        props, pats = list(s.get("properties", {})), list(s.get("patternProperties", {}))
+        extra = [k for k in inst if k not in props and not any(re.search(p, str(k)) for p in pats)]
+        return unknown(extra[0] if extra else "?", props, pats)
+    if e.validator in ("minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum"):
+        return f"{where} = {shown}: out of range, allowed {_allowed_range(s)}{about}"
+    if e.validator == "type":
+        types = s["type"] if isinstance(s["type"], list) else [s["type"]]
+        rng = _allowed_range(s)
+        return (f"{where} = {shown}: must be {' or '.join(types)}"
+                f"{', ' + rng if rng else ''}{about}")
+    if e.validator == "enum":
+        return f"{where} = {shown}: must be one of {', '.join(map(str, s['enum']))}"
+    if e.validator == "required":
+        missing = [k for k in s["required"] if isinstance(inst, Mapping) and k not in inst]
+        return f"{where}: required key '{missing[0] if missing else '?'}' is missing"
+    if e.validator == "pattern":
+        return f"{where} = {shown}: must match {s['pattern']}{about}"
+    msg = " ".join(e.message.split())
+    return f"{where}: {msg if len(msg) <= 200 else msg[:197] + '...'}"
 
 
 def _update(d: dict, o: Mapping) -> dict:
@@ -1072,7 +1168,10 @@ def _main(argv=None) -> int:
     ap.add_argument("--config", default=None)
     ap.add_argument("--scale", default=None)
     a = ap.parse_args(argv)
-    cfg = load_config(a.config, {"scale": a.scale} if a.scale else None)
+    try:
+        cfg = load_config(a.config, {"scale": a.scale} if a.scale else None)
+    except ConfigError as e:
+        ap.exit(2, f"{ap.prog}: error: {e}\n")
     tab = run_table(cfg)
     if a.what == "table":
         print(tab.to_csv(sep="\t", index=False), end="")

@@ -20,14 +20,29 @@ def add_subparser(sub) -> None:
     p.add_argument("--config", metavar="FILE", help="YAML file of parameter overrides (key: value)")
     p.add_argument("--set", dest="sets", metavar="KEY=VALUE", action="append", default=[],
                    help="override one parameter, e.g. --set k_p=1000 --set E_s=16 (repeatable)")
-    p.add_argument("--seed", type=int, default=0, help="replicate seed (default 0): drives the "
-                   "initial tissue, polarity noise, adhesion kinetics and mode switching")
-    p.add_argument("--out", required=True, metavar="RUN.nc", help="trajectory file to write")
+    p.add_argument("--seed", type=_seed, default=0, help="replicate seed (default 0; 0 to "
+                   "2^63 - 1): drives the initial tissue, polarity noise, adhesion kinetics and "
+                   "mode switching")
+    p.add_argument("--out", required=True, metavar="RUN.nc", help="trajectory file to write "
+                   "(checked writable before the run; written to a temporary name, then renamed)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=_run)
 
     q = sub.add_parser("params", help="list every parameter with its default, unit and range")
     q.set_defaults(func=_params)
+
+
+SEED_MAX = 2**63 - 1  # stored as a 64-bit integer in the trajectory and the summaries
+
+
+def _seed(s: str) -> int:
+    try:
+        v = int(s)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"invalid seed {s!r}: must be an integer in [0, {SEED_MAX}]") from None
+    if not 0 <= v <= SEED_MAX:
+        raise argparse.ArgumentTypeError(f"invalid seed {v}: must be an integer in [0, {SEED_MAX}]")
+    return v
 
 
 def _progress_printer(quiet: bool):
@@ -55,13 +70,17 @@ def _progress_printer(quiet: bool):
 
 
 def _run(args) -> int:
+    from .atomic import output_problem
+    from .cli import CLIError
     from .params import ParamError, load_params
 
     try:
         params = load_params(args.config, args.sets)
-    except (ParamError, OSError) as e:
-        print(f"woundheal run: {e}", file=sys.stderr)
-        return 2
+    except ParamError as e:
+        raise CLIError(e) from None
+    problem = output_problem(args.out)  # before the run, not after it
+    if problem:
+        raise CLIError(f"--out {problem}")
     from .simulation import SimulationError, simulate
     from .trajectory import write
 
@@ -71,7 +90,7 @@ def _run(args) -> int:
     except SimulationError as e:
         if not args.quiet and sys.stderr.isatty():
             sys.stderr.write("\n")
-        print(f"woundheal run: {e}", file=sys.stderr)
+        print(f"woundheal run: error: {e}", file=sys.stderr)
         return 1
     if not args.quiet and sys.stderr.isatty():
         sys.stderr.write("\n")

@@ -1,6 +1,7 @@
 # Configuration checks and the run table, built once at parse time (kept light: a dry run of the
 # paper-scale DAG parses in a few seconds). Everything here is woundheal.pipeline.
 import json
+import os
 
 from snakemake.utils import validate
 
@@ -8,6 +9,12 @@ from woundheal import pipeline
 from woundheal.figures import IMPLEMENTED
 from woundheal.figures.fields import field_sweeps
 
+# first the one-line message (key, value, allowed range or keys); Snakemake's validate prints the
+# whole schema for an unknown key, and fills in the schema's defaults
+try:
+    pipeline.validate_config(config, os.path.join(workflow.basedir, pipeline.SCHEMA))
+except pipeline.ConfigError as e:
+    raise WorkflowError(f"config: {e}")
 validate(config, schema="../schemas/config.schema.yaml")
 try:
     pipeline.check_config(config)

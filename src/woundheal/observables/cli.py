@@ -5,19 +5,42 @@ from __future__ import annotations
 import argparse
 import math
 import os
-import sys
+
+
+def _positive_int(s: str) -> int:
+    try:
+        v = int(s)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a positive integer, got {s!r}") from None
+    if v < 1:
+        raise argparse.ArgumentTypeError(f"must be a positive integer, got {v}")
+    return v
+
+
+def _grid_spacing(s: str) -> float:
+    from ..params import FIELD_INFO
+
+    lo, hi = FIELD_INFO["grid_spacing"]["lo"], FIELD_INFO["grid_spacing"]["hi"]
+    try:
+        v = float(s)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a number of um in [{lo}, {hi}], got {s!r}") from None
+    if not lo <= v <= hi:
+        raise argparse.ArgumentTypeError(f"must be in [{lo}, {hi}] um, got {v:g}")
+    return v
 
 
 def add_subparser(subparsers) -> argparse.ArgumentParser:
     p = subparsers.add_parser("observe", help="compute a run's scalar observables",
                               description=__doc__.splitlines()[0])
     p.add_argument("trajectory", help="trajectory netCDF written by `woundheal run`")
-    p.add_argument("--out", help="write the summary Dataset to this netCDF file")
+    p.add_argument("--out", help="write the summary Dataset to this netCDF file (checked "
+                                 "writable before computing)")
     p.add_argument("--law", choices=("paper", "network"), default="paper",
                    help="stress law of the traction observables (default: the paper's, spec A27)")
-    p.add_argument("--grid-spacing", type=float, default=None,
+    p.add_argument("--grid-spacing", type=_grid_spacing, default=None, metavar="UM",
                    help="traction grid spacing h_g in um (default: the run's grid_spacing)")
-    p.add_argument("--traction-stride", type=int, default=1,
+    p.add_argument("--traction-stride", type=_positive_int, default=1, metavar="N",
                    help="use every n-th stored substrate frame for traction reductions")
     p.add_argument("--no-traction", action="store_true", help="skip traction reductions")
     p.add_argument("--quiet", action="store_true", help="do not print the summary")
@@ -67,23 +90,62 @@ def format_summary(ds) -> str:
 
 
 def write_summary(ds, path) -> None:
-    """Write atomically: to ``path.tmp-<pid>``, then rename."""
-    tmp = f"{path}.tmp-{os.getpid()}"
+    """Write atomically (woundheal.atomic.atomic_write: a temporary name beside ``path``, then
+    rename; missing folders created)."""
+    from ..atomic import atomic_write
+
+    atomic_write(path, lambda tmp: ds.to_netcdf(tmp))
+
+
+_NETCDF_MAGIC = (b"CDF\x01", b"CDF\x02", b"CDF\x05", b"\x89HDF\r\n\x1a\n")
+
+
+def read_trajectory(path):
+    """The trajectory at ``path`` as a loaded Dataset; a file that is not one raises CLIError,
+    one line naming the file: missing, a folder, empty, not netCDF, unreadable (truncated or
+    corrupt), or netCDF without the trajectory's variables (e.g. a summary)."""
+    import xarray as xr
+
+    from ..cli import CLIError
+
+    if not os.path.exists(path):
+        raise CLIError(f"{path}: no such file")
+    if os.path.isdir(path):
+        raise CLIError(f"{path}: is a folder, not a trajectory file")
+    size = os.path.getsize(path)
+    if size == 0:
+        raise CLIError(f"{path}: empty file (0 bytes), not a trajectory")
+    with open(path, "rb") as fh:
+        head = fh.read(8)
+    if not any(head.startswith(m) for m in _NETCDF_MAGIC):
+        raise CLIError(f"{path}: not a netCDF file (expected a trajectory written by `woundheal run`)")
     try:
-        ds.to_netcdf(tmp)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.remove(tmp)
+        with xr.open_dataset(path) as ds:
+            ds = ds.load()
+    except Exception as e:  # noqa: BLE001 - any failure to read the file is reported as one line
+        why = e.strerror if isinstance(e, OSError) and e.strerror else " ".join(str(e).split())
+        raise CLIError(f"{path}: cannot read this netCDF file, truncated or corrupt? "
+                       f"({type(e).__name__}: {why[:160]})") from None
+    need = [k for k in ("time", "wound_area") if k not in ds.variables]
+    if need:
+        what = ("a summary written by `woundheal observe --out`"
+                if "closure_time" in ds and "time" not in ds.dims else "netCDF")
+        raise CLIError(f"{path}: not a woundheal trajectory ({what}, no variable "
+                       f"{' or '.join(repr(k) for k in need)})")
+    return ds
 
 
 def run(args) -> int:
+    from ..atomic import output_problem
+    from ..cli import CLIError
     from .summary import summarize
 
-    if not os.path.exists(args.trajectory):
-        print(f"woundheal observe: no such file: {args.trajectory}", file=sys.stderr)
-        return 2
-    ds = summarize(args.trajectory, law=args.law, h_g=args.grid_spacing,
+    if args.out:
+        problem = output_problem(args.out)  # before the work, not after it
+        if problem:
+            raise CLIError(f"--out {problem}")
+    traj = read_trajectory(args.trajectory)
+    ds = summarize(traj, law=args.law, h_g=args.grid_spacing,
                    traction_stride=args.traction_stride, traction=not args.no_traction)
     if args.out:
         write_summary(ds, args.out)
