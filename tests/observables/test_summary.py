@@ -59,10 +59,13 @@ def test_missing_geometry_is_explained():
     assert np.isfinite(float(s["closure_time"]))
     assert np.isnan(float(s["guidance"])) and "geometry" in s["guidance"].attrs["missing"]
     assert np.isfinite(float(s["t1_rate"]))
-    # the printed line of a missing observable carries its reason in parentheses
-    line = next(ln for ln in format_summary(s).splitlines() if ln.split()[:1] == ["guidance"])
-    assert line.rstrip().endswith(f"({s['guidance'].attrs['missing']})"), line
-    assert "nan" in line
+    # the printed line of a missing observable points to the note [k] that gives its reason
+    text = format_summary(s).splitlines()
+    line = next(ln for ln in text if ln.split()[:1] == ["guidance"])
+    assert "nan" in line and line.rstrip().endswith("]"), line
+    k = line.rstrip().rsplit("[", 1)[1].rstrip("]")
+    note = next(ln for ln in text if ln.startswith(f"[{k}] "))
+    assert s["guidance"].attrs["missing"] in note and "--set output_geometry=true" in note, note
 
 
 def test_cli_observe(traj, tmp_path, capsys):

@@ -1,10 +1,45 @@
-"""``woundheal observe RUN.nc --out OBS.nc``: summarise one trajectory (woundheal.observables.
-summarize), write the summary as netCDF (temporary name, then rename) and print it."""
+"""``woundheal observe RUN.nc [--out OBS.nc] [--all]``: summarise one trajectory (woundheal.observables.
+summarize), write the summary as netCDF (temporary name, then rename) and print its headline
+observables (``--all``: every observable)."""
 from __future__ import annotations
 
 import argparse
 import math
 import os
+
+from .summary import N_OPPOSITE_BINS, N_PROFILE_BINS, N_THETA_BINS, VN_KAPPA_STATS
+from .traction_obs import NO_SUBSTRATE
+
+#: the default table: (variable, what it is), in the order printed
+HEADLINE = (
+    ("closure_time", "closure time t_c (A <= closure_fraction A(0))"),
+    ("area_ratio_final", "final wound area A(t_end)/A(0)"),
+    ("edge_speed", "closing speed of R_eff (linear fit)"),
+    ("coverage_mean", "purse-string coverage, mean over [0, t_c]"),
+    ("mean_strain_energy", "<SE>, substrate strain energy over [0, t_c]"),
+    ("mean_traction_magnitude", "mean traction |T| under the tissue"),
+    ("mu_eff", "effective friction <F_r / v_r>"),
+    ("t1_count", "T1 transitions over [0, t_c]"),
+    ("t1_rate", "T1 rate"),
+    ("guidance", "guidance G (cells moving toward the wound)"),
+)
+
+#: per-bin counts and sufficient statistics the claim checks pool over replicates: in the
+#: summary file, not printed (woundheal.observables.summary, "claim reductions")
+ACCUMULATORS = frozenset(
+    [f"theta_count_{i:02d}" for i in range(N_THETA_BINS)]
+    + [f"vn_kappa_{k}" for k in VN_KAPPA_STATS]
+    + [f"speed_profile_{q}_{i:02d}" for q in ("vr", "vt", "n") for i in range(N_PROFILE_BINS)]
+    + [f"cvv_opposite_{j:02d}" for j in range(N_OPPOSITE_BINS)])
+
+#: how to get what a run did not record (the ``missing`` reasons of summarize)
+HINTS = {
+    NO_SUBSTRATE: "record the substrate: `woundheal run --set output_substrate=true` (every frame; "
+                  "--set substrate_every=N for every N-th)",
+    "per-frame geometry not recorded (output_geometry was false)":
+        "record it: `woundheal run --set output_geometry=true`",
+    "traction reductions skipped (traction=False)": "run `woundheal observe` without --no-traction",
+}
 
 
 def _positive_int(s: str) -> int:
@@ -31,11 +66,16 @@ def _grid_spacing(s: str) -> float:
 
 
 def add_subparser(subparsers) -> argparse.ArgumentParser:
-    p = subparsers.add_parser("observe", help="compute a run's scalar observables",
-                              description=__doc__.splitlines()[0])
+    p = subparsers.add_parser(
+        "observe", help="compute a run's scalar observables",
+        description="Summarise one trajectory (woundheal.observables.summarize; docs/observables.md): "
+                    "print the headline observables with their units (--all: every observable), "
+                    "and with --out write all of them to netCDF (temporary name, then rename).")
     p.add_argument("trajectory", help="trajectory netCDF written by `woundheal run`")
-    p.add_argument("--out", help="write the summary Dataset to this netCDF file (checked "
-                                 "writable before computing)")
+    p.add_argument("--out", help="write the summary Dataset (every observable) to this netCDF "
+                                 "file (checked writable before computing)")
+    p.add_argument("--all", dest="full", action="store_true",
+                   help="print every observable, not only the headline table")
     p.add_argument("--law", choices=("paper", "network"), default="paper",
                    help="stress law of the traction observables (default: the paper's, spec A27)")
     p.add_argument("--grid-spacing", type=_grid_spacing, default=None, metavar="UM",
@@ -75,17 +115,71 @@ def headline(ds) -> list[str]:
     return lines
 
 
-def format_summary(ds) -> str:
-    """A headline (:func:`headline`), then one line per observable: name, value, units, and the
-    reason when it is missing."""
-    lines = [f"run seed={ds.attrs.get('seed')} stop_reason={ds.attrs.get('stop_reason', '')}"]
-    lines += headline(ds)
-    w = max(len(k) for k in ds.data_vars)
+def _fmt(x) -> str:
+    if isinstance(x, float):
+        return f"{x:.6g}" if math.isfinite(x) else "nan"
+    return str(x)
+
+
+def _missing_notes(ds) -> tuple[dict, list[str]]:
+    """``({reason: note number}, note lines)``: one line per reason an observable is NaN, with
+    how many are and, where known, the option that records what is missing."""
+    count: dict[str, int] = {}
     for k, v in ds.data_vars.items():
+        if "missing" in v.attrs and k not in ACCUMULATORS:
+            count[v.attrs["missing"]] = count.get(v.attrs["missing"], 0) + 1
+    number = {r: i + 1 for i, r in enumerate(count)}
+    lines = []
+    for r, i in number.items():
+        hint = f"; {HINTS[r]}" if r in HINTS else ""
+        lines.append(f"[{i}] {count[r]} observable{'s' * (count[r] != 1)} NaN: {r}{hint}")
+    return number, lines
+
+
+def format_summary(ds, full: bool = False, source: str | None = None) -> str:
+    """The printed summary: the run, the headline table (:data:`HEADLINE`: name, value, units,
+    what it is), the sign check of :func:`headline`, then (``full``) one line per other
+    observable (name, value, units), the per-bin :data:`ACCUMULATORS` only counted. An
+    observable the run cannot give (``missing``) points to a note ``[k]``; the notes come last,
+    one per reason, with the option that records what is missing."""
+    number, notes = _missing_notes(ds)
+    who = f"{source}: " if source else ""
+    lines = [f"{who}seed {ds.attrs.get('seed')}, {ds.attrs.get('stop_reason', '') or 'stop reason not recorded'}"]
+    rows = []
+    for k, what in HEADLINE:
+        if k not in ds:
+            continue
+        v = ds[k]
         x = v.values.item()
-        s = f"{x:.6g}" if isinstance(x, float) and math.isfinite(x) else str(x)
-        extra = f"  ({v.attrs['missing']})" if "missing" in v.attrs else ""
-        lines.append(f"{k:<{w}}  {s:>12}  {v.attrs.get('units', '')}{extra}")
+        s = f"{x:.4g}" if isinstance(x, float) and math.isfinite(x) else _fmt(x)
+        if k == "closure_time" and s == "nan" and _value(ds, "censored") == 1:
+            s = "censored"
+            what = f"closure time t_c: not closed by t_end = {_value(ds, 't_end'):.4g} min"
+        if "missing" in v.attrs:
+            what += f" [{number[v.attrs['missing']]}]"
+        rows.append((k, s, v.attrs.get("units", ""), what))
+    w = max(len(r[0]) for r in rows) if rows else 0
+    wu = max(len(r[2]) for r in rows) if rows else 0
+    lines += [f"{k:<{w}}  {s:>10}  {u:<{wu}}  {what}" for k, s, u, what in rows]
+    lines.append(headline(ds)[1])
+    shown = {k for k, _ in HEADLINE}
+    rest = [k for k in ds.data_vars if k not in shown and k not in ACCUMULATORS]
+    n_acc = sum(k in ACCUMULATORS for k in ds.data_vars)
+    if full:
+        lines.append(f"other observables ({len(rest)}):")
+        w = max((len(k) for k in rest), default=0)
+        wu = max((len(ds[k].attrs.get("units", "")) for k in rest), default=0)
+        for k in rest:
+            v = ds[k]
+            note = f"  [{number[v.attrs['missing']]}]" if "missing" in v.attrs else ""
+            lines.append(f"{k:<{w}}  {_fmt(v.values.item()):>12}  {v.attrs.get('units', ''):<{wu}}{note}".rstrip())
+        if n_acc:
+            lines.append(f"not printed: {n_acc} per-bin accumulators the claim checks pool over "
+                         "replicates (theta_count_*, vn_kappa_*, speed_profile_*, cvv_opposite_NN); "
+                         "they are in the --out file")
+    lines += notes
+    if not full:
+        lines.append(f"--all prints {len(rest)} more observables; --out writes every one to netCDF")
     return "\n".join(lines)
 
 
@@ -150,5 +244,5 @@ def run(args) -> int:
     if args.out:
         write_summary(ds, args.out)
     if not args.quiet:
-        print(format_summary(ds))
+        print(format_summary(ds, full=args.full, source=args.trajectory))
     return 0
