@@ -5,11 +5,12 @@
 # initial tissue is cached per seed and not counted). Read and validated by woundheal.accuracy;
 # built by `snakemake -j2 accuracy` (not part of `all`).
 
-# the scene every knob is measured on: pure crawling under the literal reading, the one mode that
-# closes within t_max there (purse-string and mixed runs are censored, docs/model.md). The tables
-# in docs/accuracy.md were measured on it; under the calibrated reading L_max is a model choice
-# (friction and forces are per vertex, f_p is re-calibrated per L_max), not a resolution knob
-scenario: {k_p: 0.0, output_geometry: false, reading: literal}
+# the scene every knob is measured on: the default wound (R = 15 um, k_p = 4) under the default
+# (calibrated) reading, whose mixed wounds close in about 2 hr (docs/model.md, "Readings"). Under
+# this reading L_max is a model choice (friction and forces are per vertex) and f_p follows C03
+# at every L_max (f_p left to the reading: re-calibrated per value), so the L_max rows measure the
+# model's sensitivity to that choice, not a discretisation error that vanishes as L_max -> 0.
+scenario: {k_p: 4.0, output_geometry: false}
 seeds: [1, 2, 3]
 
 knobs:
@@ -23,11 +24,10 @@ knobs:
     reference: 2.4
     paper: 0.6
     default: 0.6
-  L_max:         # um; edge refinement, L_min = L_max / 3 (the default 1.5 / 0.5 ratio, A08)
-    values: [0.75, 1.0, 1.5, 2.25, 3.0]
-    reference: 0.75
-    default: 1.5
-    linked: {L_min: 0.333333333333}
+  L_max:         # um; edge refinement (L_min held at 0.5 um); the calibrated reading's 6 um
+    values: [3.0, 4.5, 6.0, 9.0, 12.0]
+    reference: 3.0
+    default: 6.0
   N:             # cells (S14 Fig A range)
     values: [50, 100, 150, 250]
     reference: 250
@@ -63,7 +63,7 @@ scales:
     values:
       dt: [0.9, 1.8, 3.6, 7.2]
       rho: [0.4, 0.6, 1.2]
-      L_max: [1.0, 1.5, 3.0]
+      L_max: [3.0, 6.0, 12.0]
       N: [100, 150]
       frame_interval: [1, 10]
       substrate: [elastic, rigid]
@@ -75,7 +75,7 @@ scales:
     values:
       dt: [1.8, 3.6]
       rho: [0.6, 1.2]
-      L_max: [1.0, 1.5]
+      L_max: [4.5, 6.0]
       N: [40]
       frame_interval: [1, 10]
       substrate: [elastic, rigid]

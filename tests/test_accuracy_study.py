@@ -20,7 +20,9 @@ def test_every_scale_of_the_shipped_study_loads():
             assert set(kn["params"]) == set(kn["tokens"])
     paper = load_study(STUDY)
     assert paper["knobs"]["dt"]["reference"] == 0.45
-    assert paper["knobs"]["L_max"]["params"]["0.75"]["L_min"] == pytest.approx(0.25)
+    # the default wound under the default (calibrated) reading; L_max varies alone (L_min held)
+    assert paper["scenario"] == {"k_p": 4.0, "output_geometry": False}
+    assert paper["knobs"]["L_max"]["params"]["3"] == dict(paper["scenario"], L_max=3.0)
 
 
 def _write(tmp_path, text):
