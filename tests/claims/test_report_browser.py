@@ -4,7 +4,7 @@ browser's ``naturalWidth``), every link resolves (each ``href``/``src`` to an ex
 on the file system from the HTML and again on the URLs the browser resolved; in-page anchors to an
 ``id``), nothing overflows the page in a 1024 px wide window (no horizontal scroll, no element
 beyond the body's content box, no table cell whose content spills out of it; every ``<details>``
-opened first), and screenshots (1280 px wide) of the first screen and of the whole page are saved
+opened first), and screenshots (at that width) of the first screen and of the whole page are saved
 under the test's ``tmp_path``, or ``$WOUNDHEAL_SCREENSHOT_DIR/<test>/`` when set (paths printed).
 
 Skipped, saying why, only where no ``chromium``/``chromium-browser`` binary is found. The page is
@@ -33,12 +33,10 @@ from pathlib import Path
 
 import pytest
 
-#: the narrowest window the page must fit without horizontal scrolling (a small laptop; the layout
-#: only gains room as the window widens, so it fits wider ones too; at 800 px the claim tables of
-#: the CI report need about 920 px)
-PROBE_WIDTH = 1024
-#: the screenshots' window: what a reader's laptop shows first
-WIDTH, HEIGHT = 1280, 900
+#: the window: the narrowest the page must fit without horizontal scrolling (a small laptop; the
+#: layout only gains room as the window widens, so it fits wider ones too; at 800 px the claim
+#: tables of the CI report need about 920 px); the screenshots show the page at this width
+WIDTH, HEIGHT = 1024, 900
 #: tallest full-page screenshot (Chromium's compositor limit is 16384 px)
 MAX_SHOT_HEIGHT = 16000
 #: seconds per Chromium launch (nice'd on a busy 2-core CI machine: typically 3-10 s)
@@ -194,7 +192,7 @@ def probe(page: Path, out_dir: Path, binary: str) -> dict:
     copy.write_text(src, encoding="utf-8")
     t0 = time.perf_counter()
     r = _run_chromium(binary, out_dir / "profile", "--virtual-time-budget=20000",
-                      f"--window-size={PROBE_WIDTH},{HEIGHT}", "--dump-dom", copy.as_uri())
+                      f"--window-size={WIDTH},{HEIGHT}", "--dump-dom", copy.as_uri())
     m = re.search(rf"<pre id=\"{PROBE_ID}\">(.*?)</pre>", r.stdout, re.S)
     assert m, (f"Chromium ({r.returncode}) did not run the probe on {page}: the page did not finish "
                f"loading?\nstdout: {r.stdout[-1500:]}\nstderr: {r.stderr[-3000:]}")
@@ -248,7 +246,7 @@ def check_page(page: Path, out_dir: Path, binary: str) -> tuple[dict, list[str],
     _, external, n_refs = file_links(page)
     print(f"\n{page}: {found['images']} images, {n_refs} links/sources ({len(external)} external, not "
           f"fetched), {found['details']} <details>, {found['scroll_width']}x{found['scroll_height']} px at "
-          f"{PROBE_WIDTH} px wide; {len(issues)} problem(s); browser {time.perf_counter() - t0:.1f} s\n"
+          f"{WIDTH} px wide; {len(issues)} problem(s); browser {time.perf_counter() - t0:.1f} s\n"
           f"screenshots: {shots['top']} (first screen), {shots['full']} (whole page)")
     for line in issues:
         print("  " + line)
@@ -333,7 +331,7 @@ def test_checks_catch_broken_pages(chromium, tmp_path):
     text = "\n".join(issues)
     assert found["broken_images"] == ["missing.png"], found["broken_images"]
     assert "nowhere/fig9.png" in text and "#absent" in text and "'ok.png'" not in text, text
-    assert f"page scrolls horizontally at {PROBE_WIDTH} px" in text, text
+    assert f"page scrolls horizontally at {WIDTH} px" in text, text
     assert any(line.startswith("beyond the page body") and "table" in line for line in issues), text
     assert any(line.startswith("content spills out of td.narrow") for line in issues), text
 
