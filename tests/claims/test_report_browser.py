@@ -206,6 +206,7 @@ def screenshots(page: Path, out_dir: Path, binary: str, full_height: int) -> dic
     shots = {}
     for label, h in (("top", HEIGHT), ("full", min(max(full_height, HEIGHT), MAX_SHOT_HEIGHT))):
         png = out_dir / f"report_{label}.png"
+        png.unlink(missing_ok=True)   # a screenshot of an earlier run proves nothing
         r = _run_chromium(binary, out_dir / "profile", "--virtual-time-budget=20000", f"--window-size={WIDTH},{h}",
                           f"--screenshot={png}", page.resolve().as_uri())
         assert png.exists() and png.stat().st_size > 0, f"no screenshot ({r.returncode}): {r.stderr[-3000:]}"
