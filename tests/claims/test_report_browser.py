@@ -248,7 +248,9 @@ def check_page(page: Path, out_dir: Path, binary: str) -> tuple[dict, list[str],
     print(f"\n{page}: {found['images']} images, {n_refs} links/sources ({len(external)} external, not "
           f"fetched), {found['details']} <details>, {found['scroll_width']}x{found['scroll_height']} px at "
           f"{WIDTH} px wide; {len(issues)} problem(s); browser {time.perf_counter() - t0:.1f} s\n"
-          f"screenshots: {shots['top']} (first screen), {shots['full']} (whole page)")
+          f"screenshots: {shots['top']} (first screen), {shots['full']} (whole page"
+          + (f", its first {MAX_SHOT_HEIGHT} of {found['closed_height']} px" if found["closed_height"] > MAX_SHOT_HEIGHT else "")
+          + ")")
     for line in issues:
         print("  " + line)
     return found, issues, shots
