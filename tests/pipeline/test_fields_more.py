@@ -213,6 +213,7 @@ def _runs_table(root, trajs, sweep, dim, points):
 
 
 FIGURE_POINTS = {
+    "fig1": ("CF", None, [(None, "M")]),
     "fig2": ("FG", "mode", [("C", "flower_PS"), ("PS", "flower_PS"), ("M", "flower_PS"),
                             ("CS", "flower_PS")]),
     "s2": ("AD", "mode", [("C", "C"), ("PS", "PS"), ("M", "M")]),
@@ -243,8 +244,27 @@ def test_figure_fields_and_render(trajs, tmp_path, config, figure):
     F.write_fields(fl, tmp_path / "fields.nc")
     back = F.read_fields(tmp_path / "fields.nc")
     summ = synthetic_summary(dict(config, scale="quick"), figure)
-    pipeline.render_figure(figure, summ, tmp_path / f"{figure}.png", dpi=50, fields=back)
+    fig = pipeline.render_figure(figure, summ, tmp_path / f"{figure}.png", dpi=50, fields=back)
     assert (tmp_path / f"{figure}.png").stat().st_size > 5_000
+    # drawn from real trajectories: no "nan" on the canvas, every mark keyed (issue 18, item 5)
+    from .test_figure_texts import assert_marks_keyed, nan_texts
+
+    assert not nan_texts(fig), nan_texts(fig)
+    assert_marks_keyed(fig)
+
+
+def test_snapshot_rows_are_at_distinct_times(trajs):
+    """The paper's Fig 1C, S2 A, S5 and S15 times lie past the end of a 3-minute run: the
+    snapshots are then at the same fractions of the run, at distinct frames, in order."""
+    f = obs.frames(trajs["M"])
+    for field, kw in ((F.snapshots, dict(replicate=0)), (F.traction_maps, {}),
+                      (F.traction_methods, {})):
+        ds = field([trajs["M"]], **kw)
+        t = ds["time"].values
+        assert t.size == 3 and np.all(np.diff(t) > 0) and t[-1] == pytest.approx(f.time[-1]), (field, t)
+        assert float(ds.attrs["t_end"]) == pytest.approx(f.time[-1])
+    mo = F.morphology([trajs["ellipse"]])
+    assert np.all(np.diff(mo["time"].values) > 0)
 
 
 @pytest.mark.parametrize("figure", sorted(FIGURE_POINTS))

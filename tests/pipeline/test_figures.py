@@ -53,8 +53,10 @@ def test_figure_renders(quick, figure, tmp_path):
 
 
 def placeholders(fig) -> list[str]:
-    """The texts of the panels drawn as "not available" (figures._common.unavailable)."""
-    return [t.get_text() for ax in fig.axes for t in ax.texts if "not available" in t.get_text()]
+    """The sentences of the panels drawn as "not available" (figures._common.no_data), with
+    their line breaks undone."""
+    texts = [t.get_text().replace("\n", " ") for ax in fig.axes for t in ax.texts]
+    return [t for t in texts if "not available" in t]
 
 
 def test_paper_scale_heat_maps_render(config, tmp_path):

@@ -3,7 +3,8 @@ figure's summary (``{sweep: xarray.Dataset}``, written by
 :func:`woundheal.pipeline.summarize_figure`) and, for panels drawn from whole trajectories
 (snapshots, kymographs, distributions), its fields (``{"<sweep>/<field>": Dataset}``, written by
 :func:`woundheal.figures.fields.figure_fields`) to a matplotlib Figure laid out like the paper's
-panels, axes in the paper's units.
+panels, axes in the paper's units, explaining itself on the canvas (:mod:`._common`: a panel
+with too little data says why in a sentence, every mark has a legend entry, no "nan").
 
 :data:`IMPLEMENTED` lists the figures with a module; :data:`PANELS` says which of their panels
 are drawn and :data:`MISSING` which are not yet (the workflow builds only the summary for the
@@ -17,11 +18,13 @@ __all__ = ["plot", "IMPLEMENTED", "PANELS", "MISSING"]
 
 #: figure -> panels drawn by its module
 PANELS = {
-    "fig1": "C (snapshots with tractions), D-F (v_r, |v_theta|, T_r kymographs), G (log A(t) for "
-            "k_p = 0, 4, 1000) and the G inset (PS coverage over k_p)",
+    "fig1": "C (snapshots at distinct times with tractions, mode key and scale arrow), D-F (v_r, "
+            "|v_theta|, T_r kymographs), G (log A(t) for k_p = 0, 4, 1000) with its inset (PS "
+            "coverage over k_p); A, B (schematics) named, not drawn",
     "fig2": "A, B, C, D (closure time and <SE> over R and AR), E (concave shapes x mode), F (edge "
             "speed against curvature per mode), F inset (PS velocity field), G (wound outlines)",
-    "fig3": "A, B (heat maps of t_c and <SE> over E_s x k_p), C (Pearson r per mode), F (mu_eff)",
+    "fig3": "A, B (heat maps of t_c and <SE> over E_s x k_p), C (Pearson r per mode), F (mu_eff); "
+            "D, E (schematics) named, not drawn",
     "fig4": "A (velocity fields, C and PS), B (P(theta)), C, D, E (guidance, T1 rate, t_c over "
             "p0 x k_p)",
     "s2": "A (traction maps at 5, 30, 60 min), B-D (T_r, T_theta kymographs for M, C, PS), E (SE(t) "
@@ -31,7 +34,7 @@ PANELS = {
     "s4": "A (analytic adhesion lifetime), B, C (t_c over E_s, catch / constant), D (duty ratio)",
     "s5": "A-C (AR = 4 wound morphology at 6, 18, 30 min, C, M, PS)",
     "s6": "A-D (mean traction magnitude over the Fig 3A, 2A, 2C, 4C grids)",
-    "s7": "B (t_c against kappa*, dashed C, PS, M)",
+    "s7": "B (t_c against kappa*, dashed C, PS, M); A (schematic) named, not drawn",
     "s8": "A-D (t_c and <SE> over v0 x k_p and p0 x v0)",
     "s9": "the tissue snapshots over p0, coloured by shape index",
     "s10": "A, B, E, F (tissue energy, shape index, SE, adhesion energy over time, T1 on/off), "

@@ -30,7 +30,8 @@ __all__ = ["FIELDS", "FIELD_FUNCS", "figure_fields", "write_fields", "read_field
            "traction_maps", "traction_kymographs", "bond_angle_field", "adhesion_snapshot",
            "morphology", "traction_methods"]
 
-#: Fig 1C snapshot times (min), as in the paper's panel
+#: Fig 1C snapshot times (min), as in the paper's panel (a shorter run shows the same fractions
+#: of its own length, :func:`_distinct_frames`)
 FIG1C_TIMES = (15.0, 33.0, 64.0)
 #: kymograph radius range (um): the 150-cell patch radius is about 70 um (spec 4, S13 note)
 KYMO_R_MAX = 70.0
@@ -88,10 +89,12 @@ def snapshots(paths, times: Sequence[float] = FIG1C_TIMES, replicate: str = "med
     centroid velocities (um/hr), and, with substrate output, the grid-method traction Tx, Ty
     (Pa, cell on substrate) subsampled every ``traction_stride`` grid points (Fig 1C, 4A).
     ``replicate="median"`` picks the replicate with the median closure time (spec 1, Fig 1C);
-    an int picks that replicate (among the usable ones). Times past the end of the run take its
-    last frame; ``interior=True`` keeps to the frames that have a velocity (the centroid
-    velocity is a central difference, NaN on the first and last frame). Failed replicates are
-    left out (:func:`_usable`)."""
+    an int picks that replicate (among the usable ones). A time past the end of the run takes
+    its last frame, unless several times would then show one frame: the snapshots are then at
+    the same fractions of the run (:func:`_distinct_frames`; ``requested_time`` keeps the times
+    asked for, ``time`` is the frame's); ``interior=True`` keeps to the frames that have a
+    velocity (the centroid velocity is a central difference, NaN on the first and last frame).
+    Failed replicates are left out (:func:`_usable`)."""
     fr, why = _usable(paths)
     if not fr:
         return _empty(why)
@@ -99,10 +102,7 @@ def snapshots(paths, times: Sequence[float] = FIG1C_TIMES, replicate: str = "med
     f = fr[k]
     f.require_geometry()
     want = np.asarray(times, dtype=float)
-    idx = np.array([int(np.argmin(np.abs(f.time - t))) for t in want])
-    if interior and f.n_frames > 2:
-        idx = np.clip(idx, 1, f.n_frames - 2)
-    return _snapshot(f, idx, want, k, traction_stride)
+    return _snapshot(f, _distinct_frames(f, want, interior), want, k, traction_stride)
 
 
 def _snapshot(f, idx, want, k: int, traction_stride: int = 3, traction: bool = True) -> xr.Dataset:
@@ -145,7 +145,7 @@ def _snapshot(f, idx, want, k: int, traction_stride: int = 3, traction: bool = T
         tf = tf.rename(x="grid_x", y="grid_y")
         ds = xr.merge([ds, tf], compat="override")
     ds.attrs.update(replicate=k, seed=int(f.seed), closure_time=float(f.closure["tc"]),
-                    traction=int(traction and f.has_substrate))
+                    traction=int(traction and f.has_substrate), t_end=float(f.time[-1]))
     return ds
 
 
@@ -222,6 +222,36 @@ def _pick(fr: list, replicate="median") -> int:
 def _frames_at(f, times) -> np.ndarray:
     """Index of the frame nearest each time (min); past the end of the run, the last frame."""
     return np.array([int(np.argmin(np.abs(f.time - t))) for t in np.atleast_1d(times)])
+
+
+def _distinct_frames(f, times, interior: bool = False) -> np.ndarray:
+    """Frames of a row of snapshots at ``times`` (min): the frames nearest ``times`` when those
+    are distinct. When two or more fall on one frame (a run that ends before the later times,
+    e.g. at a reduced scale, so that every time past its end is its last frame), the frames
+    nearest the same fractions of the run, ``times / max(times) * t_end``, kept off the initial
+    frame for times > 0 and made distinct by stepping each earlier snapshot back to a frame
+    before the next one (so that late, closely spaced times stay late and in order); a run with
+    fewer frames than ``times`` repeats its last frames. ``interior`` keeps to the frames that
+    have a central-difference velocity (not the first or last)."""
+    want = np.asarray(times, dtype=float)
+    lo, hi = (1, f.n_frames - 2) if interior and f.n_frames > 2 else (0, f.n_frames - 1)
+    idx = np.clip(_frames_at(f, want), lo, hi)
+    if want.size < 2 or np.unique(idx).size == idx.size:
+        return idx
+    top = float(np.nanmax(want))
+    if top > 0 and hi - lo + 1 >= want.size:
+        first = lo + 1 if hi - lo >= want.size else lo
+        near = np.clip(_frames_at(f, want / top * float(f.time[hi])), lo, hi)
+        near = np.where(want > 0, np.maximum(near, first), near)
+        order = np.argsort(want, kind="stable")
+        step = near[order].copy()
+        for i in range(step.size - 2, -1, -1):
+            step[i] = min(step[i], step[i + 1] - 1)
+        if step.min() >= lo:
+            out = np.empty_like(near)
+            out[order] = step
+            return out
+    return np.minimum(lo + np.arange(want.size), hi)
 
 
 def _padded(rows: list[np.ndarray], fill=np.nan) -> np.ndarray:
@@ -374,7 +404,7 @@ def traction_maps(paths, times: Sequence[float] = S2A_TIMES, traction_stride: in
         return _empty(why)
     k = _pick(fr)
     f = fr[k]
-    ds = _snapshot(f, _frames_at(f, times), np.asarray(times, float), k, traction_stride)
+    ds = _snapshot(f, _distinct_frames(f, times), np.asarray(times, float), k, traction_stride)
     if not f.has_substrate:
         ds.attrs["missing"] = "substrate displacements not recorded (output_substrate was false)"
     return ds
@@ -483,7 +513,7 @@ def morphology(paths, times: Sequence[float] = S5_TIMES) -> xr.Dataset:
         return _empty(why)
     k = _pick(fr)
     f = fr[k]
-    idx = _frames_at(f, times)
+    idx = _distinct_frames(f, times)
     ds = _snapshot(f, idx, np.asarray(times, float), k, traction=False)
     sh = obs.wound_shape(f)
     ds["wound_aspect_ratio"] = (("snapshot",), np.asarray(sh["aspect_ratio"].values)[idx], {"units": "1"})
@@ -520,7 +550,7 @@ def traction_methods(paths, times: Sequence[float] = S15_TIMES, view: float = 40
     if not fr:
         return _empty(why + ["substrate displacements not recorded (output_substrate was false)"])
     f = fr[0]
-    idx = _frames_at(f, times)
+    idx = _distinct_frames(f, times)
     ds = _snapshot(f, idx, np.asarray(times, float), 0, traction=False)
     cx0, cy0 = (float(v[0]) for v in f.centre("initial"))
     # per requested time: several times may share one stored frame (short runs)

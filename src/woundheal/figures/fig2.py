@@ -4,15 +4,20 @@ three concave shapes for each mode (mean +- SEM, n = 5); F: local normal edge ve
 (um/hr) against local wound curvature kappa (1/um) on the flower eps = 0.2 wound, samples
 pooled over replicates and t <= 0.7 t_c, bin means +- SEM per mode (C, PS, M, CS); F inset:
 cell-velocity field of the purse-string wound at t_c / 2; G: wound outlines of one replicate
-per mode, black to red with time ((i) C, (ii) PS, (iii) M, (iv) CS)."""
+per mode, black to red with time ((i) C, (ii) PS, (iii) M, (iv) CS). Heat-map marks (star, 'c',
+'f', hatched) are keyed above each map; a panel without data says why."""
 from __future__ import annotations
+
+import textwrap
 
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.lines import Line2D
 
-from ._common import LABELS, MODE_COLORS, MODE_NAMES, TC, draw_tissue, field_reason, has, \
-    heatmap, kp_label, lines, missing_reason, panel_label, point_has, point_reason, rep_err, \
-    rep_mean, select_point, time_colors, um_axes, unavailable, zoom_to_wound
+from ._common import LABELS, MODE_COLORS, MODE_NAMES, NAMES, TC, all_censored, censoring, draw_tissue, \
+    field_reason, has, heatmap, kp_label, lines, mark_handles, missing_reason, no_data, \
+    note_handle, num, panel_label, point_has, point_reason, rep_err, rep_mean, select_point, \
+    snapshot_title, time_colors, um_axes, zoom_to_wound
 
 #: the modes of panels F and G, in the paper's order ((i) ... (iv))
 FG_MODES = ("C", "PS", "M", "CS")
@@ -28,30 +33,50 @@ def _kp_colors(ds):
 
 
 def bars(ax, ds, var, x, hue, order=None, err="sem"):
+    """Grouped bars of the replicate mean +- SEM of ``var`` over ``x`` per ``hue`` (Fig 2E): a
+    red 'c' over a bar with a censored run, modes absent from the grid listed in the legend."""
+    what = LABELS.get(var, var)
     if not has(ds, var):
-        unavailable(ax, LABELS.get(var, var), missing_reason(ds, var))
+        no_data(ax, NAMES.get(var, what), missing_reason(ds, var))
+        return
+    if var == TC and all_censored(ds, var):
+        no_data(ax, NAMES.get(var, what), all_censored(ds, var))
         return
     m, e = rep_mean(ds[var]), rep_err(ds[var], err)
-    hues = order or list(m[hue].values)
-    hues = [h for h in hues if h in list(m[hue].values)]
+    present = [str(h) for h in m[hue].values]
+    hues = [h for h in (order or present) if h in present]
     xs = np.arange(m.sizes[x])
     w = 0.8 / max(1, len(hues))
+    marks = set()
     for i, h in enumerate(hues):
-        ax.bar(xs + (i - (len(hues) - 1) / 2) * w, m.sel({hue: h}).values, w,
-               yerr=e.sel({hue: h}).values, capsize=2, color=MODE_COLORS.get(h, None),
+        pos = xs + (i - (len(hues) - 1) / 2) * w
+        y = m.sel({hue: h}).values
+        ax.bar(pos, y, w, yerr=e.sel({hue: h}).values, capsize=2, color=MODE_COLORS.get(h, None),
                label=MODE_NAMES.get(h, h))
+        if var == TC and "censored" in ds:
+            cen = (ds["censored"].sel({hue: h}).fillna(0) > 0).any([d for d in ds["censored"].dims
+                                                                     if d not in (x, hue)])
+            for px, py, c in zip(pos, y, np.asarray(cen.values)):
+                if c and np.isfinite(py):
+                    ax.annotate("c", (px, py), textcoords="offset points", xytext=(0, 4),
+                                ha="center", fontsize=7, color="r")
+                    marks.add("c")
     ax.set_xticks(xs, [f"{v:g}" for v in m[x].values])
     ax.set_xlabel(LABELS.get(x, x))
-    ax.set_ylabel(LABELS.get(var, var))
-    ax.legend(fontsize=7)
+    ax.set_ylabel(what)
+    handles = ax.get_legend_handles_labels()[0] + mark_handles(marks, censoring(ds, var)[2])
+    handles += [note_handle(f"{MODE_NAMES.get(h, h)}: not in this scale's grid")
+                for h in (order or []) if h not in present]
+    ax.legend(handles=handles, fontsize=6)
 
 
 def edge_speed_curvature(ax, ec):
     """Fig 2F: v_n against kappa, faint samples and bin means +- SEM (bins with >= 5 samples)."""
-    drew = False
+    drew, absent = False, []
     for mode in FG_MODES:
         d = select_point(ec, mode=mode)
         if not point_has(d, "v_n_mean"):
+            absent.append(f"{MODE_NAMES[mode]}: " + point_reason(ec, "FG/edge_curvature", d, mode=mode))
             continue
         c = MODE_COLORS[mode]
         if point_has(d, "kappa"):
@@ -62,16 +87,24 @@ def edge_speed_curvature(ax, ec):
         slope = float(d["slope"]) if "slope" in d else np.nan
         ax.errorbar(d["kappa_bin"].values[ok], d["v_n_mean"].values[ok], d["v_n_sem"].values[ok],
                     color=c, marker="o", ms=3, capsize=2, lw=1.2,
-                    label=f"{MODE_NAMES[mode]}, slope {slope:.0f}" + r" $\mu$m$^2$/hr")
+                    label=f"{MODE_NAMES[mode]}, slope " + (
+                        num(slope, "{:.0f}") + r" $\mu$m$^2$/hr" if np.isfinite(slope)
+                        else "undefined (too few samples)"))
         drew = True
     if not drew:
-        unavailable(ax, "v_n against curvature", field_reason(ec, "FG/edge_curvature"))
+        no_data(ax, "v_n against curvature", field_reason(ec, "FG/edge_curvature") if ec is None
+                else "; ".join(absent))
         return
     ax.axhline(0, color="0.6", lw=0.6)
     ax.axvline(0, color="0.6", lw=0.6)
     ax.set_xlabel(r"local wound curvature $\kappa$ ($\mu$m$^{-1}$)")
     ax.set_ylabel(r"local edge velocity $v_n$ ($\mu$m hr$^{-1}$)")
-    ax.legend(fontsize=6, loc="best")
+    handles = ax.get_legend_handles_labels()[0]
+    handles.append(Line2D([], [], marker="o", ms=3, ls="none", color="0.5", alpha=0.5,
+                          label="dots: samples (wound vertices, frames)"))
+    handles.append(Line2D([], [], marker="o", ms=3, color="0.2", label="bin mean $\\pm$ SEM (>= 5 samples)"))
+    handles += [note_handle(textwrap.fill(a, 60)) for a in absent]
+    ax.legend(handles=handles, fontsize=6, loc="best")
     lo, hi = np.nanpercentile(ec["v_n"].values, [1, 99]) if point_has(ec, "v_n") else (None, None)
     if lo is not None and hi > lo:
         pad = 0.15 * (hi - lo)
@@ -82,7 +115,8 @@ def outlines(ax, wo, mode, label):
     """Fig 2G: the wound outlines of one replicate, black (t = 0) to red (t_c)."""
     d = select_point(wo, mode=mode)
     if not point_has(d, "outline_x"):
-        unavailable(ax, f"outlines ({mode})", point_reason(wo, "FG/wound_outlines", d, mode=mode))
+        ax.text(0.02, 0.98, label, transform=ax.transAxes, va="top", fontsize=9)
+        no_data(ax, f"{MODE_NAMES[mode]} outlines", point_reason(wo, "FG/wound_outlines", d, mode=mode))
         return None
     ax.text(0.02, 0.98, label, transform=ax.transAxes, va="top", fontsize=9)
     t = np.asarray(d["time"].values, float)
@@ -91,7 +125,7 @@ def outlines(ax, wo, mode, label):
     for j, i in enumerate(np.flatnonzero(keep)):
         ax.plot(d["outline_x"].values[i], d["outline_y"].values[i], color=cols[j], lw=1.0)
     um_axes(ax)
-    ax.set_title(f"{MODE_NAMES[mode]}, t = 0-{np.nanmax(t):.0f} min", fontsize=9)
+    ax.set_title(f"{MODE_NAMES[mode]}, t = 0-{num(np.nanmax(t), '{:.0f}')} min", fontsize=9)
     return cm
 
 
@@ -108,7 +142,7 @@ def plot(summary, fields=None):
         c, l = _kp_colors(ab)
         lines(axes[0, 1], ab, "mean_strain_energy", "R", hue="k_p", colors=c, labels=l, logy=True)
     else:
-        unavailable(axes[0, 1], "<SE>", "sweep AB missing")
+        no_data(axes[0, 1], LABELS["mean_strain_energy"], "sweep AB is not in the summary")
     panel_label(axes[1, 0], "C")
     heatmap(axes[1, 0], cd, TC, "AR", "k_p", star="min")
     panel_label(axes[1, 1], "D")
@@ -116,7 +150,7 @@ def plot(summary, fields=None):
         c, l = _kp_colors(cd)
         lines(axes[1, 1], cd, "mean_strain_energy", "AR", hue="k_p", colors=c, labels=l, logy=True)
     else:
-        unavailable(axes[1, 1], "<SE>", "sweep CD missing")
+        no_data(axes[1, 1], LABELS["mean_strain_energy"], "sweep CD is not in the summary")
     panel_label(axes[0, 2], "E")
     bars(axes[0, 2], e, TC, "flower_eps", "mode", order=["C", "PS", "M", "CS"])
     panel_label(axes[1, 2], "F")
@@ -128,11 +162,11 @@ def plot(summary, fields=None):
     vfs = fields.get("FG/velocity_field_half")
     vf = select_point(vfs, mode="PS")
     if point_has(vf, "poly_x"):
-        draw_tissue(ax, vf, 0, traction=False, velocity=True, legend=False)
+        draw_tissue(ax, vf, 0, traction=False, velocity=True, legend=True)
         zoom_to_wound(ax, vf, 0, margin=20.0)
-        ax.set_title(f"{MODE_NAMES['PS']}, t = {float(vf['time'].values[0]):.0f} min", fontsize=9)
+        ax.set_title(snapshot_title(vf, 0, f"{MODE_NAMES['PS']}, $t_c$/2: "), fontsize=9)
     else:
-        unavailable(ax, "PS velocity field", point_reason(vfs, "FG/velocity_field_half", vf, mode="PS"))
+        no_data(ax, "PS velocity field", point_reason(vfs, "FG/velocity_field_half", vf, mode="PS"))
     wo = fields.get("FG/wound_outlines")
     cm = None
     for k, mode in enumerate(FG_MODES):

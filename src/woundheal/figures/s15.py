@@ -1,18 +1,20 @@
 """S15 Fig A-D: traction vectors (Pa, force per area the cells exert on the substrate) around
-the default mixed wound (k_p = 4, one replicate) at t = 30, 36 and 42 min (columns), within
+the default mixed wound (k_p = 4, one replicate) at t = 30, 36 and 42 min (columns; a shorter
+run: the same fractions of its length, distinct frames), within
 +-40 um of the initial wound centre: (A) the continuum grid method (paper's stress law, h_g =
 1 um); (B) A carried to the substrate's triangular-mesh nodes; (C) tractions computed directly
 from the spring-mesh displacements, -(net spring force)/node area; (D) the error B - C. Every
 field is drawn as means over blocks of 3 x 3 grid points or lattice nodes (the direct tractions
-sit on the single nodes that carry a bond). One arrow scale in every panel; the D titles give
+sit on the single nodes that carry a bond). One arrow scale in every panel (scale arrow in the
+last column); the D titles give
 the relative RMS error ||B - C||/||C|| over all single nodes under the tissue (claim C09) and
 over the drawn blocks."""
 from __future__ import annotations
 
 import numpy as np
 
-from ._common import cell_outlines, field_reason, new_figure, panel_label, point_has, unavailable, \
-    um_axes
+from ._common import arrow_key, cell_outlines, field_reason, new_figure, nice, no_data, num, panel_label, \
+    point_has, snapshot_title, um_axes
 
 ROWS = (("A", "grid method"), ("B", "grid method at the mesh nodes"),
         ("C", "direct spring-mesh tractions"), ("D", "error B - C"))
@@ -43,12 +45,13 @@ def plot(summary, fields=None):
         panel_label(axes[r, 0], lab)
     if not point_has(d, "Tx_direct"):
         for ax in axes.ravel():
-            unavailable(ax, "traction methods", field_reason(d, "AD/traction_methods"))
+            no_data(ax, "traction methods", field_reason(d, "AD/traction_methods"))
         return fig
     mags = np.concatenate([np.hypot(*_vectors(d, r, s)[2:]) for r in "ABC" for s in range(n)])
     mags = mags[np.isfinite(mags)]
-    # one scale everywhere (as the paper): the 98th-percentile |T| is drawn 5 um long
-    ref = float(np.percentile(mags, 98)) if mags.size else 0.0
+    # one scale everywhere (as the paper): a round value near the 98th-percentile |T| is drawn
+    # 5 um long (the scale arrow of row A)
+    ref = nice(np.percentile(mags, 98)) if mags.size else 0.0
     scale = ref / 5.0 if ref > 0 else None
     cx, cy, view = (float(d.attrs.get(k, v)) for k, v in
                     (("wound_cx0", 0.0), ("wound_cy0", 0.0), ("view_um", 40.0)))
@@ -59,12 +62,14 @@ def plot(summary, fields=None):
             x, y, tx, ty = _vectors(d, lab, s)
             # zero-length arrows would draw as dots over the whole view
             ok = np.isfinite(tx) & np.isfinite(ty) & (np.hypot(tx, ty) > 0.02 * ref)
-            ax.quiver(x[ok], y[ok], tx[ok], ty[ok], color="tab:red" if lab == "D" else "tab:blue",
-                      angles="xy", scale_units="xy", scale=scale, width=0.004)
+            q = ax.quiver(x[ok], y[ok], tx[ok], ty[ok], color="tab:red" if lab == "D" else "tab:blue",
+                          angles="xy", scale_units="xy", scale=scale, width=0.004)
+            if s == n - 1 and ref > 0:
+                arrow_key(ax, q, ref, "Pa", X=0.84, Y=0.05)
             ax.set_xlim(cx - view, cx + view)
             ax.set_ylim(cy - view, cy + view)
             um_axes(ax)
-            title = f"{what}, t = {float(d['time'].values[s]):.0f} min"
+            title = snapshot_title(d, s, f"{what}, ")
             if lab == "D" and "rel_rms" in d:
                 rr = d["rel_rms"].sel(law="paper").values[s] if "paper" in list(d["law"].values) \
                     else d["rel_rms"].values[0, s]
@@ -74,9 +79,7 @@ def plot(summary, fields=None):
                 den = np.sqrt(np.sum(cx_[ok] ** 2 + cy_[ok] ** 2))
                 err = np.sqrt(np.sum((bx[ok] - cx_[ok]) ** 2 + (by[ok] - cy_[ok]) ** 2))
                 rb = err / den if den > 0 else np.nan
-                title += f"\nrel. RMS error: nodes {float(rr):.2f}, blocks {rb:.2f}"
+                title += (f"\nrel. RMS error: nodes {num(rr, '{:.2f}', 'undefined')}, blocks "
+                          f"{num(rb, '{:.2f}', 'undefined (no direct traction)')}")
             ax.set_title(title, fontsize=8)
-    if scale:
-        axes[0, -1].text(0.98, 0.02, f"arrow 5 $\\mu$m = {ref:.0f} Pa", transform=axes[0, -1].transAxes,
-                         ha="right", va="bottom", fontsize=7)
     return fig

@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from ._common import MODE_COLORS, MODE_NAMES, TC, has, lines, missing_reason, new_figure, \
-    panel_label, unavailable
+    no_data, panel_label
 
 
 def lifetime_curves(f_uN):
@@ -40,12 +40,15 @@ def plot(summary, fields=None):
     for ax, adh, lab in ((axes[0, 1], "catch", "B"), (axes[1, 0], "constant", "C")):
         panel_label(ax, lab)
         if has(bc, TC) and adh in list(bc["adhesion"].values):
-            lines(ax, bc.sel(adhesion=adh), TC, "E_s", hue="mode", err="sd", colors=MODE_COLORS,
-                  labels=MODE_NAMES)
-            ax.set_xscale("log")
-            ax.set_title(f"{adh} adhesions", fontsize=9)
+            if lines(ax, bc.sel(adhesion=adh), TC, "E_s", hue="mode", err="sd", colors=MODE_COLORS,
+                     labels=MODE_NAMES, expect=("C", "PS", "M"),
+                     what=f"closure time with {adh} adhesions"):
+                ax.set_xscale("log")
+                ax.set_title(f"{adh} adhesions", fontsize=9)
         else:
-            unavailable(ax, f"t_c ({adh})", missing_reason(bc, TC))
+            no_data(ax, f"closure time ({adh} adhesions)",
+                    missing_reason(bc, TC) if not has(bc, TC) else
+                    f"no {adh}-adhesion point in this scale's grid")
     ax = axes[1, 1]
     panel_label(ax, "D")
     d = summary.get("D")
@@ -56,7 +59,8 @@ def plot(summary, fields=None):
         d = d.assign_coords(duty_ratio=("k_off", k_on / (k_on + d["k_off"].values)))
         d = d.swap_dims(k_off="duty_ratio")
         lines(ax, d, TC, "duty_ratio", hue="mode", err="sd", colors=MODE_COLORS, labels=MODE_NAMES,
-              xlabel=r"duty ratio $k_{on}/(k_{on}+k_{off})$")
+              xlabel=r"duty ratio $k_{on}/(k_{on}+k_{off})$", expect=("C", "PS", "M"),
+              what="closure time over the duty ratio")
     else:
-        unavailable(ax, "t_c over duty ratio", missing_reason(d, TC))
+        no_data(ax, "closure time over the duty ratio", missing_reason(d, TC))
     return fig

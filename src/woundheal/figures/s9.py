@@ -12,8 +12,8 @@ import numpy as np
 
 import matplotlib.pyplot as plt
 
-from ._common import LABELS, draw_cells_by, has, missing_reason, new_figure, \
-    point_has, point_reason, rep_mean, select_point, unavailable, um_axes
+from ._common import LABELS, draw_cells_by, has, missing_reason, new_figure, no_data, num, \
+    point_has, point_reason, rep_mean, select_point, snapshot_title, um_axes
 
 Q_CMAP = "viridis"
 
@@ -30,8 +30,9 @@ def draw_q(ax, d, vmin, vmax, title):
     pc = draw_cells_by(ax, d, 0, "shape_index", cmap=Q_CMAP, vmin=vmin, vmax=vmax)
     um_axes(ax)
     m, s = float(d["mean_shape_index"].values[0]), float(d["sd_shape_index"].values[0])
-    ax.set_title(f"{title}, t = {float(d['time'].values[0]):.0f} min\n"
-                 f"q = {m:.2f} $\\pm$ {s:.2f}", fontsize=8)
+    q = (f"q = {num(m)} $\\pm$ {num(s)} (mean $\\pm$ SD over cells)" if np.isfinite(s) else
+         f"q = {num(m)} (one cell: no SD)" if np.isfinite(m) else "q undefined (no cell)")
+    ax.set_title(snapshot_title(d, 0, f"{title}, ").split("\n")[0] + "\n" + q, fontsize=8)
     return pc
 
 
@@ -54,7 +55,7 @@ def plot(summary, fields=None):
         if point_has(d, "poly_x"):
             pc = draw_q(ax, d, vmin, vmax, f"$p_0$ = {p:g}")
         else:
-            unavailable(ax, f"tissue at p0 = {p:g}", point_reason(bc, "A/before_closure", d, p0=p))
+            no_data(ax, f"tissue at p0 = {p:g}", point_reason(bc, "A/before_closure", d, p0=p))
     for ax in axes.ravel()[len(p0s) + 1:]:
         ax.set_axis_off()
     if pc is not None:
@@ -67,7 +68,7 @@ def shape_index_series(ax, ds):
     """Replicate-mean <q>(t) per p0 (summary series), a reading aid for the snapshots."""
     var = "ts_mean_shape_index"
     if not has(ds, var) or "p0" not in ds[var].dims:
-        unavailable(ax, "mean shape index q(t)", missing_reason(ds, var))
+        no_data(ax, "mean shape index q(t)", missing_reason(ds, var))
         return
     cmap = plt.get_cmap("viridis")
     p0s = ds["p0"].values
@@ -76,7 +77,7 @@ def shape_index_series(ax, ds):
         ok = np.isfinite(m.values)
         ax.plot(m["t"].values[ok], m.values[ok], color=cmap(i / max(1, len(p0s) - 1)),
                 label=f"$p_0$ = {float(p):g}")
-    ax.axhline(3.81, color="0.5", lw=0.6, ls=":")
+    ax.axhline(3.81, color="0.5", lw=0.6, ls=":", label="rigidity transition q = 3.81")
     ax.set_xlabel(LABELS["t"])
     ax.set_ylabel(r"mean shape index $\langle q \rangle$")
     ax.legend(fontsize=6)
