@@ -267,13 +267,7 @@ class Params:
         value raises ParamError naming the file and the key's line."""
         d, lines = read_yaml_mapping(path, "a parameter file")
         for k, v in d.items():
-            where = f"{path} line {lines[k]}" if k in lines else f"{path}"
-            if k not in _FIELDS:
-                raise ParamError(f"{where}: {_unknown_msg(str(k))}")
-            try:
-                _check(_FIELDS[k], _coerce(k, v))
-            except ParamError as e:
-                raise ParamError(f"{where}: {e}") from None
+            _check_named(k, v, f"{path} line {lines[k]}" if k in lines else f"{path}")
         try:  # what only the whole set can violate (L_min against L_max)
             return cls.from_dict(d)
         except ParamError as e:
@@ -347,6 +341,17 @@ def read_yaml_mapping(path, what: str = "a YAML file") -> tuple[dict, dict]:
     # non-string one such as `yes`, parsed as True)
     lines = {k: first[str(k)] for k in data if type(k) in (str, int) and str(k) in first}
     return data, lines
+
+
+def _check_named(key, value, where: str) -> None:
+    """Check one ``key = value`` override (a known field, a value in its range), raising
+    ParamError prefixed with ``where`` (the file and line, or the ``--set`` argument)."""
+    if key not in _FIELDS:
+        raise ParamError(f"{where}: {_unknown_msg(str(key))}")
+    try:
+        _check(_FIELDS[key], _coerce(key, value))
+    except ParamError as e:
+        raise ParamError(f"{where}: {e}") from None
 
 
 def _unknown_msg(key: str) -> str:
@@ -433,11 +438,6 @@ def load_params(config: str | None = None, sets: list[str] | None = None) -> Par
             raise ParamError(f"--set expects KEY=VALUE, got '{s}'")
         k, v = s.split("=", 1)
         k = k.strip()
-        if k not in FIELD_INFO:
-            raise ParamError(f"--set {s}: {_unknown_msg(k)}")
-        try:
-            _check(_FIELDS[k], _coerce(k, v))
-        except ParamError as e:
-            raise ParamError(f"--set {s}: {e}") from None
+        _check_named(k, v, f"--set {s}")
         changes[k] = v
     return p.replace(**changes)

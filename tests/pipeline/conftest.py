@@ -38,6 +38,12 @@ def config():
 
 
 @pytest.fixture(scope="session")
+def quick(config):
+    """The repository config at the quick scale (the figure tests' grids)."""
+    return dict(config, scale="quick")
+
+
+@pytest.fixture(scope="session")
 def tiny_run(tmp_path_factory):
     """`snakemake -j2 --config scale=tiny fig1` in a fresh directory (3 runs of 3 simulated min)."""
     wd = workdir_with_config(tmp_path_factory.mktemp("tiny"))

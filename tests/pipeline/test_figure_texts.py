@@ -199,11 +199,6 @@ def distinct_runs(summ):
     return summ
 
 
-@pytest.fixture(scope="module")
-def quick(config):
-    return dict(config, scale="quick")
-
-
 @pytest.mark.parametrize("figure", figures.IMPLEMENTED)
 def test_no_nan_in_any_rendered_figure(quick, figure, tmp_path):
     """Synthetic values, a summary with nothing to compare and one without observables: no text

@@ -34,11 +34,6 @@ def synthetic_summary(config, figure, reps=3, seed=0, with_values=True):
     return out
 
 
-@pytest.fixture(scope="module")
-def quick(config):
-    return dict(config, scale="quick")
-
-
 @pytest.mark.parametrize("figure", figures.IMPLEMENTED)
 def test_figure_renders(quick, figure, tmp_path):
     summ = synthetic_summary(quick, figure)
