@@ -89,9 +89,22 @@ def test_one_value_grid_is_not_run():
     assert r.verdict == NOT_RUN and "E_s" in r.note
 
 
-def test_too_few_replicates_fails_c01():
+def test_scale_with_too_few_replicates_is_not_run_c01():
+    """The spec's test needs >= 5 replicates per mode: a scale that runs 4 cannot decide it."""
     d = paper_world()
     d["fig1"]["G"] = d["fig1"]["G"].isel(replicate=slice(0, 4))
+    r = claims.evaluate_one("C01", d)
+    assert r.verdict == NOT_RUN and "< 5" in r.statistic and "this scale runs 4 replicates" in r.note
+
+
+def test_failed_runs_leaving_too_few_replicates_fail_c01():
+    """5 replicates run, one failed with a model error: fewer than 5 closure times is the model's FAIL."""
+    d = paper_world()
+    g = d["fig1"]["G"].isel(replicate=slice(0, 5)).copy(deep=True)
+    g["failed"] = g["failed"].astype(float)
+    g["failed"][{"replicate": 0}] = 1.0
+    g["closure_time_capped"][{"replicate": 0}] = np.nan
+    d["fig1"]["G"] = g
     r = claims.evaluate_one("C01", d)
     assert r.verdict == FAIL and "< 5" in r.statistic
 

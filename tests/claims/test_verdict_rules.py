@@ -250,3 +250,77 @@ def test_one_level_without_the_observable_does_not_hide_a_fail(cid, fig, sweep, 
     d[fig][sweep] = g
     r = claims.evaluate_one(cid, d)
     assert r.verdict == FAIL and "[n/a]" in r.statistic and name in r.statistic, r.statistic
+
+
+# ---------------------------------------------------------------- replicate counts that cannot decide
+# A test whose smallest attainable p is not below alpha at the scale's replicate count cannot pass
+# whatever the model does: it is decided by the scale, so it is NOT RUN with that reason (issue 18).
+
+@pytest.mark.parametrize("na,nb", [(2, 2), (2, 5), (3, 3), (4, 4), (5, 5), (3, 7), (6, 6)])
+def test_mw_floor_is_the_exact_p_of_separated_samples(na, nb):
+    from scipy import stats
+    from woundheal.claims._data import mw_floor
+    a, b = np.arange(na, dtype=float), 100.0 + np.arange(nb)
+    p = stats.mannwhitneyu(a, b, alternative="less", method="exact").pvalue
+    assert mw_floor(na, nb) == pytest.approx(p, rel=1e-12)
+
+
+@pytest.mark.parametrize("n", [2, 3, 4, 5, 8])
+def test_wilcoxon_floor_is_the_exact_p_of_all_positive_pairs(n):
+    from scipy import stats
+    from woundheal.claims._data import wilcoxon_floor
+    d = 1.0 + np.arange(n, dtype=float)
+    assert wilcoxon_floor(n) == pytest.approx(stats.wilcoxon(d, alternative="greater").pvalue, rel=1e-12)
+
+
+@pytest.mark.parametrize("design", [[0, 0, 1, 1], [0, 0, 0, 1, 1, 1], [0, 0, 1, 1, 2, 2], [0, 1, 2, 3], [0, 0, 1, 2]])
+def test_spearman_floor_is_the_exact_permutation_floor(design):
+    """Enumerate every ordering of untied responses: the floor is the share of orderings whose
+    |rho| reaches the largest |rho| possible over the design."""
+    import itertools
+    from scipy import stats
+    from woundheal.claims._data import spearman_floor
+    x = np.asarray(design, float)
+    rhos = np.array([stats.spearmanr(x, perm).statistic for perm in itertools.permutations(range(len(x)))])
+    best = np.abs(rhos).max()
+    assert spearman_floor(x) == pytest.approx(np.mean(np.abs(rhos) >= best - 1e-12), rel=1e-9)
+
+
+def test_tied_responses_do_not_beat_the_floor():
+    """2 levels x 2 replicates with tied responses: scipy prints rho = -1, p = 0; no exact test
+    can go below 1/3, so the trend is n/a, not a FAIL."""
+    from woundheal.claims._data import trend_part
+    part = trend_part("x", [3.0, 3.0, 4.2, 4.2], [5.0, 5.0, 1.0, 1.0], +1)
+    assert part.ok is None and "cannot decide" in part.why
+
+
+def _reps(ds, n):
+    return ds.isel(replicate=slice(0, n))
+
+
+@pytest.mark.parametrize("n,want", [(2, NOT_RUN), (3, NOT_RUN), (4, PASS)])
+def test_mw_claim_at_small_replicate_counts(n, want):
+    """C79 (one-sided MW t_c(on) < t_c(off)): 2 or 3 replicates a side cannot reach p < 0.05; 4 can."""
+    d = paper_world()
+    d["s10"]["AF"] = _reps(d["s10"]["AF"], n)
+    r = claims.evaluate_one("C79", d)
+    assert r.verdict == want, r.statistic
+    if want == NOT_RUN:
+        assert "cannot decide" in r.note and "Mann-Whitney" in r.note
+
+
+def test_mw_claim_going_the_wrong_way_at_two_replicates_is_not_a_fail():
+    """At 2/2 replicates even a reversed difference is no evidence: the test could not have passed."""
+    from woundheal.claims._data import mw_part
+    part = mw_part("x", np.array([5.0, 6.0]), np.array([1.0, 2.0]))
+    assert part.ok is None and "0.167" in part.why
+
+
+@pytest.mark.parametrize("n,want", [(2, None), (4, None), (5, True)])
+def test_paired_rule_at_small_pair_counts(n, want):
+    from woundheal.claims._data import paired_part
+    lo = np.arange(n, dtype=float)
+    part = paired_part("x", lo, lo + 1.0)
+    assert part.ok is want
+    if want is None:
+        assert "cannot decide" in part.why

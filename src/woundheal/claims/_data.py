@@ -149,6 +149,49 @@ def mw_less(a, b) -> float:
     return float(stats.mannwhitneyu(a, b, alternative="less").pvalue)
 
 
+def mw_floor(na: int, nb: int) -> float:
+    """The smallest one-sided Mann-Whitney p attainable with ``na`` and ``nb`` values (exact test,
+    no ties): 1 / C(na + nb, na); 0.167 at 2/2, 0.05 at 3/3, 0.014 at 4/4, 0.004 at 5/5."""
+    return 1.0 / math.comb(int(na) + int(nb), int(na)) if na > 0 and nb > 0 else 1.0
+
+
+def wilcoxon_floor(n: int) -> float:
+    """The smallest one-sided Wilcoxon signed-rank p attainable with ``n`` pairs: 2^-n (exact test)."""
+    return 0.5 ** int(n)
+
+
+def mw_power_why(na: int, nb: int, alpha: float = ALPHA) -> str:
+    """Why a one-sided MW test at p < alpha cannot pass with ``na``/``nb`` replicates ("" when it
+    can). No permutation test can give a p below 1 / C(na + nb, na), so a test whose floor is not
+    below alpha is decided by the scale's replicate count, not by the model: it is n/a (NOT RUN
+    with this reason), never FAIL. scipy's normal approximation, used with ties (e.g. runs
+    censored at t_max), can print a smaller p at 3/3; that is an artefact and is not scored."""
+    if min(na, nb) < 2:
+        return "(fewer than 2 replicates)"
+    f = mw_floor(na, nb)
+    if f < alpha:
+        return ""
+    return (f"(n = {na}/{nb} replicates: the smallest one-sided Mann-Whitney p attainable is {fmt(f)}, "
+            f"not < {alpha}, so this scale's replicate count cannot decide the test)")
+
+
+def wilcoxon_power_why(n: int, alpha: float = ALPHA) -> str:
+    """As :func:`mw_power_why` for a one-sided Wilcoxon signed-rank test over ``n`` pairs."""
+    f = wilcoxon_floor(n)
+    if n >= 2 and f < alpha:
+        return ""
+    return (f"(n = {n} pairs: the smallest one-sided Wilcoxon p attainable is {fmt(f)}, not < {alpha}, "
+            f"so this scale's replicate count cannot decide the test)")
+
+
+def mw_decision(a, b, alpha: float = ALPHA) -> bool | None:
+    """MW a < b at p < alpha, or None when the replicate counts cannot decide it (:func:`mw_power_why`)."""
+    p = mw_less(a, b)
+    if not np.isfinite(p) or mw_power_why(len(a), len(b), alpha):
+        return None
+    return bool(p < alpha)
+
+
 def _corr(test, x, y) -> tuple[float, float]:
     """(statistic, two-sided p) of ``test`` on the finite pairs; NaN when undefined (< 3 pairs or a
     constant variable)."""
@@ -183,7 +226,27 @@ def trend_part(name, x, y, sign: int, alpha: float = ALPHA, required=True) -> Pa
                     required=required)
     rho, p = spearman(x, y)
     ok = bool(np.sign(rho) == sign and p < alpha)
-    return Part(name, ok, f"rho = {fmt(rho)}, p = {fmt(p)}, n = {len(x)}", p=p, required=required)
+    txt = f"rho = {fmt(rho)}, p = {fmt(p)}, n = {len(x)}"
+    floor = spearman_floor(x[ok_])
+    if not floor < alpha:
+        return Part(name, None, txt, p=p, required=required,
+                    why=f"(n = {int(ok_.sum())} values over {len(np.unique(x[ok_]))} levels: the smallest two-sided "
+                        f"permutation p of a Spearman trend over this design is {fmt(floor)}, not < {alpha}, so this "
+                        "scale's grid and replicate count cannot decide the trend)")
+    return Part(name, ok, txt, p=p, required=required)
+
+
+def spearman_floor(x) -> float:
+    """The smallest two-sided permutation p of a Spearman trend over the design ``x`` (levels with
+    replicates): the responses ordered exactly as x, which prod(b_i!) of the n! orderings achieve
+    (b_i the replicates at level i), in either direction: 2 prod(b_i!) / n!, capped at 1 (0.33 for 2
+    levels x 2 replicates, 0.1 for 2 x 3, 0.022 for 3 x 2, 0.0079 for 2 x 5)."""
+    x = np.asarray(x, float)
+    if len(x) < 3 or len(np.unique(x)) < 2:
+        return 1.0
+    _, b = np.unique(x, return_counts=True)
+    log_p = math.log(2.0) + sum(math.lgamma(k + 1) for k in b) - math.lgamma(len(x) + 1)
+    return min(1.0, math.exp(log_p))
 
 
 def constant(y) -> bool:
@@ -198,8 +261,9 @@ def mw_part(name, a, b, alpha: float = ALPHA, required=True, label=("a", "b")) -
     p = mw_less(a, b)
     txt = (f"median {label[0]} = {fmt(np.median(a)) if len(a) else 'nan'} vs {label[1]} = "
            f"{fmt(np.median(b)) if len(b) else 'nan'}, p = {fmt(p)}, n = {len(a)}/{len(b)}")
-    if not np.isfinite(p):
-        return Part(name, None, txt, required=required, why="(fewer than 2 replicates)")
+    why = mw_power_why(len(a), len(b), alpha)
+    if not np.isfinite(p) or why:
+        return Part(name, None, txt, required=required, why=why or "(fewer than 2 replicates)")
     return Part(name, bool(p < alpha), txt, p=p, required=required)
 
 
@@ -231,6 +295,11 @@ def argmin_intermediate(cell, dim: str = "k_p", name: str = TC, key=("",), n_boo
     inter_k = np.array([0.0 < k < 1000.0 for k in kps])
     boot = float(inter_k[np.argmin(boot_means, axis=1)].mean())
     ok = bool(inter and p0 < ALPHA and p1 < ALPHA and boot >= 0.8)
+    n_min = min(len(s) for s in samples)
+    if not ok and inter and boot >= 0.8 and mw_power_why(n_min, n_min):
+        # intermediate and stable under resampling; only the MW tests fail, and no outcome at this
+        # replicate count could pass them
+        raise NotRun(mw_power_why(n_min, n_min).strip("()"))
     return dict(ok=ok, kstar=kstar, means=means, kps=kps, p0=p0, p1=p1, boot=boot,
                 p=max(p0, p1) if inter else float("nan"),
                 text=f"k_p* = {fmt(kstar)} (mean t_c {fmt(means[i])} min; t(0) = {fmt(means[kps.index(0.0)])}, "
@@ -279,6 +348,11 @@ def paired_part(name, lo, hi, labels=("on", "off")) -> Part:
     d = hi[ok] - lo[ok]
     if len(d) < 2:
         return Part(name, None, why="(fewer than 2 pairs)")
+    if len(d) < 5:
+        # neither branch of the rule can pass below 5 pairs: the scale's replicate count decides
+        return Part(name, None, f"{labels[1]} - {labels[0]}: mean {fmt(d.mean())}, {int(np.sum(d > 0))} of {len(d)} "
+                    f"pairs > 0", why=f"(n = {len(d)} pairs: the test needs all of >= 5 pairs in the stated "
+                    "direction or Wilcoxon p < 0.05 over >= 10, so this scale's replicate count cannot decide it)")
     p = float(stats.wilcoxon(d, alternative="greater").pvalue) if np.any(d != 0) else 1.0
     k = int(np.sum(d > 0))
     passed = (len(d) >= 10 and p < ALPHA) or (k == len(d) and len(d) >= 5)
@@ -444,5 +518,6 @@ def m_fastest(cell) -> bool | None:
         except NotRun:
             res.append(None)      # no closure times for a mode here: undefined, the other still decides
             continue
-        res.append(bool(np.mean(x) < np.mean(y) and mw_less(x, y) < ALPHA))
+        dec = mw_decision(x, y)
+        res.append(None if dec is None else bool(np.mean(x) < np.mean(y) and dec))
     return combine(res)

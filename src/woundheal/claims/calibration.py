@@ -24,7 +24,11 @@ def c01(s):
     parts = [tc_mw_part("t_c(M) < t_c(C)", cm, cc, label=("M", "C")),
              tc_mw_part("t_c(M) < t_c(PS)", cm, cp, label=("M", "PS"))]
     if min(len(m), len(c), len(ps)) < 5:
-        parts.append(Part("replicates", False, f"n = {len(m)}/{len(c)}/{len(ps)} < 5"))
+        # fewer than 5 because the scale runs fewer is the scale's choice (n/a); fewer because runs
+        # failed with a model error is the model's (FAIL)
+        scale = g.sizes.get("replicate", 0) < 5
+        parts.append(Part("replicates", None if scale else False, f"n = {len(m)}/{len(c)}/{len(ps)} < 5",
+                          why=f"(this scale runs {g.sizes.get('replicate', 0)} replicates; the test needs >= 5 per mode)"))
     return Outcome(parts, n=f"{len(m)}/{len(c)}/{len(ps)}", note=censor_note(g))
 
 

@@ -7,7 +7,8 @@ from scipy import stats
 from ._core import NotRun, Outcome, Part, check, fmt
 from ._data import (ALPHA, TC, all_censored, argmin_parts, censor_note, censored_part, constant, dim_values,
                     guarded, k_of_n, mode_sel, mw_less, mw_part, need_levels, reps, rng, sel, spearman, tc,
-                    tc_mw_part, tc_trend_part, obs_trend_part, var, failed_levels, join_notes, paired_part)
+                    tc_mw_part, tc_trend_part, obs_trend_part, var, failed_levels, join_notes, paired_part,
+                    mw_power_why)
 
 #: centres of the 24 theta bins of ``theta_density`` (deg), in storage order
 THETA_CENTRES = np.sort(np.where(np.arange(24) * 15.0 > 180.0, np.arange(24) * 15.0 - 360.0, np.arange(24) * 15.0))
@@ -118,8 +119,12 @@ def c69(s):
         lowest = bool(np.argmin(means) == kps.index(1000.0))
         p_a = mw_less(t1k, reps(var(sel(c, k_p=0.0), "t1_rate")))
         p_b = mw_less(t1k, reps(var(sel(c, k_p=4.0), "t1_rate")))
+        t1a, t1b = reps(var(sel(c, k_p=0.0), "t1_rate")), reps(var(sel(c, k_p=4.0), "t1_rate"))
+        thin = mw_power_why(len(t1k), len(t1a)) or mw_power_why(len(t1k), len(t1b))
         ok = bool(0 < kmax < 1000 and (lowest or (p_a < ALPHA and p_b < ALPHA)))
-        return Part(f"p0 = {fmt(p0)}", ok, f"argmax k_p = {fmt(kmax)}; means {', '.join(fmt(m) for m in means)} /hr; "
+        if not ok and 0 < kmax < 1000 and thin:
+            ok = None       # only the MW alternative could still pass, and these replicates cannot decide it
+        return Part(f"p0 = {fmt(p0)}", ok, why=thin, text= f"argmax k_p = {fmt(kmax)}; means {', '.join(fmt(m) for m in means)} /hr; "
                     f"T1(1000) lowest: {lowest}; MW p vs 0/4 = {fmt(p_a)}/{fmt(p_b)}")
 
     # a p0 without T1 rates (or without k_p = 0, 4, 1000) is n/a; the others are scored
@@ -177,7 +182,8 @@ def c73(s):
     p0s = [float(p) for p in dim_values(g, "p0")]
     need_levels(p0s, 2, "p0")
     q = np.array([np.mean(reps(var(sel(g, p0=p), "mean_shape_index"))) for p in p0s])
-    rho, _ = spearman(p0s, q)
+    # over two levels Spearman's rho is undefined; "rises" is then the sign of the one difference
+    rho = spearman(p0s, q)[0] if len(p0s) >= 3 else float(np.sign(q[np.argmax(p0s)] - q[np.argmin(p0s)]))
     parts = [Part("q rises with p0", bool(rho > 0), f"rho = {fmt(rho)}; q = {', '.join(f'{p:g}: {fmt(x)}' for p, x in zip(p0s, q))}")]
     hi = [(p, x) for p, x in zip(p0s, q) if p >= 3.9]
     lo = [(p, x) for p, x in zip(p0s, q) if p <= 3.6]

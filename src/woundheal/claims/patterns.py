@@ -7,7 +7,7 @@ from scipy import stats
 from ..observables.summary import N_OPPOSITE_BINS, N_PROFILE_BINS
 from ._core import NotRun, Outcome, Part, check, fmt
 from ._data import (ALPHA, censor_note, censored_windows_note, join_notes, k_of_n, mode_sel, mw_part, not_failed,
-                    paired_part, reps, reps_all, spearman, var)
+                    paired_part, reps, reps_all, spearman, var, wilcoxon_power_why)
 
 
 def _profile(g, q):
@@ -148,8 +148,11 @@ def c20(s):
     # replicates (each a trial: fraction > 0.5), which is the conservative reading
     k = int(np.sum(fr > 0.5))
     p = float(stats.binomtest(k, len(fr), 0.5, alternative="greater").pvalue) if len(fr) else float("nan")
-    parts = [Part("fraction psi < 45 > 0.5", bool(m > 0.5 and p < ALPHA), f"mean {fmt(m)}, {k} of {len(fr)} "
-                  f"replicates > 0.5, binomial p = {fmt(p)}", p=p),
+    floor = 0.5 ** len(fr)   # the smallest one-sided binomial p attainable over len(fr) trials
+    parts = [Part("fraction psi < 45 > 0.5", bool(m > 0.5 and p < ALPHA) if floor < ALPHA else None,
+                  f"mean {fmt(m)}, {k} of {len(fr)} replicates > 0.5, binomial p = {fmt(p)}", p=p,
+                  why=f"(n = {len(fr)} replicates: the smallest one-sided binomial p attainable is {fmt(floor)}, "
+                      f"not < {ALPHA}, so this scale's replicate count cannot decide the test)"),
              Part("histogram mode in [0, 30] deg", None, required=False, why="(psi histogram not in the summaries)")]
     return Outcome(parts, n=str(len(fr)), note="binomial test over replicates, not bonds (bond counts not summarised)")
 
@@ -172,8 +175,8 @@ def c21(s):
         p = float("nan")
     parts = [Part("direction in replicates", k_ok, f"{txt}; mean difference {fmt(np.mean(d) if n else np.nan)}",
                   why="(undefined replicates could decide)"),
-             Part("paired test", bool(p < ALPHA) if np.isfinite(p) else None, f"Wilcoxon p = {fmt(p)}", p=p,
-                  why="(too few replicates)")]
+             Part("paired test", bool(p < ALPHA) if np.isfinite(p) and not wilcoxon_power_why(n) else None,
+                  f"Wilcoxon p = {fmt(p)}", p=p, why=wilcoxon_power_why(n) or "(too few replicates)")]
     return Outcome(parts, n=str(n), note="paired one-sided Wilcoxon over replicates in place of the pooled "
                    "two-proportion z-test (bond counts not summarised)")
 

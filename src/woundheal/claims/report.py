@@ -147,9 +147,9 @@ def scale_note(scale: str | None, spec: dict | None = None) -> str:
         bits.append("grids cut to a few values")
     how = f" ({'; '.join(bits)})" if bits else ""
     return (f"Scale {scale}: a reduced run{how}. It shows that the pipeline works; it is not the replication. "
-            "A claim whose statistic the reduction decides (every run it compares censored at t_max, or a "
-            "grid with one value) is NOT RUN and says why; the other verdicts rest on few replicates and "
-            "short runs. The replication's verdicts are those of scale paper (snakemake --profile "
+            "A claim whose statistic the reduction decides (every run it compares censored at t_max, a "
+            "grid with one value, or a test that could not reach p < 0.05 with this many replicates) is NOT "
+            "RUN and says why; the other verdicts rest on few replicates and short runs. The replication's verdicts are those of scale paper (snakemake --profile "
             "config/profiles/default).")
 
 

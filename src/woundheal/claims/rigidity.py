@@ -6,8 +6,8 @@ from scipy import stats
 
 from ._core import NotRun, Outcome, Part, check, fmt
 from ._data import (ALPHA, TC, all_censored, argmin_parts, censor_note, censored_part, combine, constant,
-                    dim_values, frac_needed, guarded, k_of_n, m_fastest, mode_sel, mw_less, need_levels, pairs, pearson, reps,
-                    sel, spearman, tc, tc_trend_part, trend_part, var)
+                    dim_values, frac_needed, guarded, k_of_n, m_fastest, mode_sel, mw_less, mw_power_why, need_levels, pairs,
+                    pearson, reps, sel, spearman, tc, tc_trend_part, trend_part, var)
 
 
 def _pearson_es(g, mode):
@@ -185,8 +185,9 @@ def c35(s):
         p_ps, p_c = _t1(ps, "greater"), _t1(cr, "less")
         p1, p2 = mw_less(m, ps), mw_less(cr, ps)
         # each of the four sub-tests is scored where its modes are defined
-        ok = combine([_sub(p_ps, wps), _sub(p_c, wc), _sub(p1, wm or wps), _sub(p2, wc or wps)])
-        why = "; ".join(dict.fromkeys(w for w in (wps, wm, wc) if w))
+        w1, w2 = wm or wps or mw_power_why(len(m), len(ps)), wc or wps or mw_power_why(len(cr), len(ps))
+        ok = combine([_sub(p_ps, wps), _sub(p_c, wc), _sub(p1, w1), _sub(p2, w2)])
+        why = "; ".join(dict.fromkeys(w for w in (wps, wm, wc, w1, w2) if w))
         parts.append(Part(f"E_s = {es}", ok, f"mean mu_eff PS {fmt(np.mean(ps) if len(ps) else np.nan)}, "
                           f"M {fmt(np.mean(m) if len(m) else np.nan)}, C {fmt(np.mean(cr) if len(cr) else np.nan)} "
                           f"nN hr/um; t-test p PS>0 {fmt(p_ps)}, C<0 {fmt(p_c)}; MW PS>M {fmt(p1)}, PS>C {fmt(p2)}",
@@ -205,10 +206,11 @@ def c36(s):
         m, cr, ps = np.abs(m), np.abs(cr), np.abs(ps)
         p1, p2 = mw_less(m, cr), mw_less(m, ps)
         # a level is undefined (not failed) only when a mode it needs has no mu_eff
-        oks.append(combine([_sub(p1, wm or wc), _sub(p2, wm or wps)]))
+        w1, w2 = wm or wc or mw_power_why(len(m), len(cr)), wm or wps or mw_power_why(len(m), len(ps))
+        oks.append(combine([_sub(p1, w1), _sub(p2, w2)]))
         mean = (lambda v: fmt(np.mean(v)) if len(v) else "nan")
         txt.append(f"E_s={es}: |M| {mean(m)}, |C| {mean(cr)}, |PS| {mean(ps)}, p {fmt(p1)}/{fmt(p2)}"
-                   + "".join(f" {w}" for w in dict.fromkeys((wm, wc, wps)) if w))
+                   + "".join(f" {w}" for w in dict.fromkeys((wm, wc, wps, w1, w2)) if w))
     ok, count = k_of_n(oks, 4, 5)
     return Outcome([Part("levels passing", ok, f"{count}; " + "; ".join(txt), why="(undefined levels could decide)")],
                    n=f"{g.sizes.get('replicate', 0)} per cell")
@@ -234,7 +236,9 @@ def c37(s):
         sds = [np.std(np.abs(reps(var(sel(cell, E_s=e), "mu_eff"))), ddof=1) for e in dim_values(cell, "E_s")]
         viol = [i for i in range(1, len(means)) if means[i] < means[i - 1]]
         mono = len(viol) == 0 or (len(viol) == 1 and means[viol[0] - 1] - means[viol[0]] <= sds[viol[0]])
-        parts.append(Part(k, bool(tp.ok and mono), f"{tp.text}; means {', '.join(fmt(m) for m in means)}", p=tp.p))
+        # a trend the replicate count cannot decide leaves a monotone mode n/a (combine)
+        parts.append(Part(k, combine([tp.ok, mono]), f"{tp.text}; means {', '.join(fmt(m) for m in means)}", p=tp.p,
+                          why=tp.why))
     return Outcome(parts)
 
 
@@ -349,7 +353,8 @@ def c44(s):
             m, cr, ps = (tc(mode_sel(cell, k))[0] for k in ("M", "C", "PS"))
             p1, p2 = mw_less(m, cr), mw_less(m, ps)
             txt.append(f"E_s={es}: M {fmt(np.mean(m))}, C {fmt(np.mean(cr))}, PS {fmt(np.mean(ps))} min, p {fmt(p1)}/{fmt(p2)}"
-                       + (" (undefined: no run of M and a compared mode closed, or no closure times)"
+                       + (" (undefined: no run of M and a compared mode closed, no closure times, or too few "
+                          "replicates for MW p < 0.05)"
                           if oks[-1] is None else ""))
         ok, count = k_of_n(oks, 5, 6)
         parts.append(Part(str(ad), ok, f"{count} levels; " + "; ".join(txt), why="(undefined levels could decide)"))

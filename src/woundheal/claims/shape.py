@@ -193,7 +193,8 @@ def c56(s):
         p1, p2 = mw_less(m, cr), mw_less(m, ps)
         parts.append(Part(f"eps = {e}", m_fastest(c),
                           f"M {fmt(np.mean(m))}, C {fmt(np.mean(cr))}, PS {fmt(np.mean(ps))} min; p {fmt(p1)}/{fmt(p2)}",
-                          p=max(p1, p2), why="(no run of M and of a compared mode closed, or no closure times: the comparison is undefined)"))
+                          p=max(p1, p2), why="(no run of M and of a compared mode closed, no closure times, or too few replicates for MW p < 0.05: "
+                              "the comparison is undefined)"))
     return Outcome(parts, n=f"{g.sizes.get('replicate', 0)} per cell", note=censor_note(g))
 
 
