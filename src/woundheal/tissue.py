@@ -179,6 +179,17 @@ def relax(st, ip, n_steps, dt, mu_v0=0.0, D_r=0.0, rng=None, t1=True, constrain=
     return fmax
 
 
+@njit(cache=True)
+def _dot2(ax, ay, bx, by, n):
+    """sum_i ax_i bx_i + ay_i by_i over the first n entries, in index order. Not np.dot: BLAS
+    picks its summation order by CPU model (OpenBLAS kernels), which made the relaxed tissue, and
+    so every trajectory, differ in the last bits between machines."""
+    s = 0.0
+    for i in range(n):
+        s += ax[i] * bx[i] + ay[i] * by[i]
+    return s
+
+
 def fire_minimize(st: SimState, ip: dict, wound=None, max_iter: int = 3000, f_tol: float = 0.5,
                   refine_every: int = 25, t1: bool = True, max_move: float = 0.05) -> tuple[float, int]:
     """Minimise the Eq. 1 energy with FIRE (Bitzek et al. 2006), no substrate and no activity.
@@ -232,10 +243,10 @@ def fire_minimize(st: SimState, ip: dict, wound=None, max_iter: int = 3000, f_to
         fmax = float(np.sqrt(np.max(fx[:n] ** 2 + fy[:n] ** 2))) * Fs
         if fmax < f_tol:
             break
-        P = float(np.dot(fx[:n], vx[:n]) + np.dot(fy[:n], vy[:n]))
+        P = _dot2(fx, fy, vx, vy, n)
         if P > 0:
-            vn = math.sqrt(float(np.dot(vx[:n], vx[:n]) + np.dot(vy[:n], vy[:n])))
-            fn = math.sqrt(float(np.dot(fx[:n], fx[:n]) + np.dot(fy[:n], fy[:n])))
+            vn = math.sqrt(_dot2(vx, vy, vx, vy, n))
+            fn = math.sqrt(_dot2(fx, fy, fx, fy, n))
             if fn > 0:
                 vx[:n] = (1 - alpha) * vx[:n] + alpha * vn * fx[:n] / fn
                 vy[:n] = (1 - alpha) * vy[:n] + alpha * vn * fy[:n] / fn

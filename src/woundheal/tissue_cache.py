@@ -26,7 +26,7 @@ from .atomic import atomic_write
 from .state import SimState
 
 # bump when make_wounded_tissue changes what it builds: old entries then simply stop matching
-TISSUE_VERSION = 3  # 3: diagnostics record the Voronoi draws used (tissue_attempts)
+TISSUE_VERSION = 4  # 4: FIRE power and norms summed in index order (tissue._dot2), not by BLAS
 
 TISSUE_FIELDS = ("N", "A0", "P0", "Gamma", "K", "n_lloyd", "shape", "R", "AR", "flower_eps",
                  "L_max", "L_min", "L_star", "v0", "D_r", "mu", "mobility", "relax_time")
