@@ -2,7 +2,7 @@
 headless Chromium (Debian package ``chromium``, installed by ``.ci/run``). Every image loads (the
 browser's ``naturalWidth``), every link resolves (each ``href``/``src`` to an existing file, checked
 on the file system from the HTML and again on the URLs the browser resolved; in-page anchors to an
-``id``), nothing overflows the page in a 1024 px wide window (no horizontal scroll, no element
+``id``), nothing overflows the page in a 800 px wide window (no horizontal scroll, no element
 beyond the body's content box, no table cell whose content spills out of it; every ``<details>``
 opened first), and screenshots (at that width) of the first screen and of the whole page are saved
 under the test's ``tmp_path``, or ``$WOUNDHEAL_SCREENSHOT_DIR/<test>/`` when set (paths printed).
@@ -33,10 +33,10 @@ from pathlib import Path
 
 import pytest
 
-#: the window: the narrowest the page must fit without horizontal scrolling (a small laptop; the
-#: layout only gains room as the window widens, so it fits wider ones too; at 800 px the claim
-#: tables of the CI report need about 920 px); the screenshots show the page at this width
-WIDTH, HEIGHT = 1024, 900
+#: the window: the narrowest the page must fit without horizontal scrolling (a small laptop or a
+#: half-screen window; the layout only gains room as the window widens, so it fits wider ones too;
+#: long statistics wrap inside their cells); the screenshots show the page at this width
+WIDTH, HEIGHT = 800, 900
 #: tallest full-page screenshot (Chromium's compositor limit is 16384 px)
 MAX_SHOT_HEIGHT = 16000
 #: seconds per Chromium launch (nice'd on a busy 2-core CI machine: typically 3-10 s)

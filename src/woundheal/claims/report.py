@@ -174,7 +174,7 @@ def to_html(results: Sequence[ClaimResult], figures_dir: str | Path | None = Non
     c = counts(results)
     out = [f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{e(title)}</title><style>",
            "body{font-family:sans-serif;margin:1.5em;max-width:1400px} table{border-collapse:collapse;width:100%}",
-           "td,th{border:1px solid #d0d7de;padding:4px 6px;vertical-align:top;font-size:13px}",
+           "td,th{border:1px solid #d0d7de;padding:4px 6px;vertical-align:top;font-size:13px;overflow-wrap:anywhere}",
            "th{background:#f6f8fa} .v{font-weight:bold;color:#fff;text-align:center;white-space:nowrap}",
            "tr.variant td{background:#fff8c5;font-style:italic} img.thumb{max-width:260px;border:1px solid #ccc}",
            ".stat{font-family:monospace;font-size:12px} h2{margin-top:1.6em}",
