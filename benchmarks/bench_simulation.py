@@ -63,7 +63,7 @@ def step_profile(sim, n=200) -> dict:
     """Time per call of each part of a step (ms), by wrapping the kernels the step calls."""
     import woundheal.simulation as S
 
-    names = ["update_adhesions", "wound_segments", "update_modes_stochastic", "rigid_bond_step"]
+    names = ["update_adhesions", "wound_segments", "update_modes_stochastic", "rigid_bond_step_ws"]
     acc = {}
     orig = {}
     for nm in names:

@@ -69,3 +69,42 @@ def test_quasistatic_substrate_is_in_equilibrium_where_unbound():
     f_bound = np.hypot(fsx[has_bond], fsy[has_bond]).max()
     assert f_bound > 1.0
     assert f_unbound < 1e-3 * f_bound
+
+
+@pytest.mark.parametrize("moves", [True, False])
+def test_rigid_bond_step_ws_is_bit_identical_to_rigid_bond_step(moves):
+    """The allocation-free step (only bonded nodes assembled) reproduces rigid_bond_step bit for
+    bit, with shared nodes, pinned bonds (l0 = 0), fixed nodes and dead vertices, twice in a row
+    (the workspace's marks are cleared)."""
+    from woundheal.integrate import NodeWorkspace, rigid_bond_step_ws
+
+    rng = np.random.default_rng(4)
+    nn, nv = 400, 120
+    r0x, r0y = rng.random(nn) * 30, rng.random(nn) * 30
+    fixed = rng.random(nn) < 0.1
+    node = rng.integers(0, 60, nv)  # many vertices per node
+    bound = (rng.random(nv) < 0.7).astype(np.int8)
+    alive = rng.random(nv) < 0.95
+    l0 = np.where(rng.random(nv) < 0.3, 0.0, 0.2 + rng.random(nv))
+    x0 = r0x[node] + 0.5 * rng.standard_normal(nv)
+    y0 = r0y[node] + 0.5 * rng.standard_normal(nv)
+    loads = [(50 * rng.standard_normal(nv), 50 * rng.standard_normal(nv), rng.standard_normal(nn),
+              rng.standard_normal(nn)) for _ in range(2)]
+    out = []
+    for ws in (None, NodeWorkspace(nn)):
+        x, y, rx, ry = x0.copy(), y0.copy(), r0x.copy(), r0y.copy()
+        bfx, bfy = np.zeros(nv), np.zeros(nv)
+        d = []
+        for fx, fy, fnx, fny in loads:
+            args = (nv, alive, bound, node, l0, x, y, rx, ry, fx, fy, fnx, fny, fixed, 2.7, 2.7,
+                    moves, 1e-3, bfx, bfy)
+            if ws is None:
+                d.append(rigid_bond_step(*args))
+            else:
+                d.append(rigid_bond_step_ws(*args, ws.m11, ws.m12, ws.m22, ws.b1, ws.b2, ws.Vx,
+                                            ws.Vy, ws.mark))
+                assert not ws.mark.any()
+        out.append((x, y, rx, ry, bfx, bfy, d))
+    for a, b in zip(out[0][:6], out[1][:6]):
+        assert np.array_equal(a.view(np.int64), b.view(np.int64))
+    assert out[0][6] == out[1][6]

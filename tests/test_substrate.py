@@ -32,3 +32,25 @@ def test_lattice_walk_finds_the_nearest_node_on_a_deformed_mesh(amp, wave, seed)
         i = nearest_node(px, py, rx, ry, g.x0, g.y0, g.h, g.nbx, g.nby, g.start, g.items)
         j = nearest_node_lattice(px, py, rx, ry, lat.x_min, lat.y_min, lat.a, lat.nx, lat.ny)
         assert np.isclose(np.hypot(rx[i] - px, ry[i] - py), np.hypot(rx[j] - px, ry[j] - py))
+
+
+@settings(max_examples=25, deadline=None)
+@given(x_lo=st.floats(-40.0, -5.0), y_hi=st.floats(5.0, 40.0), amp=st.sampled_from([0.0, 1e-3, 0.3]),
+       seed=st.integers(0, 1000))
+def test_lattice_spring_forces_are_bit_identical_to_the_spring_list(x_lo, y_hi, amp, seed):
+    """The row-wise kernel of the step gives spring_forces' sums bit for bit (both row
+    parities at the edges, odd and even widths, rest and deformed)."""
+    from woundheal.substrate import SpringWorkspace, lattice_spring_forces, spring_forces
+
+    lat = make_lattice(x_lo, 20.0, -20.0, y_hi, 1.387)
+    x, y = lat.reference_positions()
+    rng = np.random.default_rng(seed)
+    rx = x + amp * rng.standard_normal(x.size)
+    ry = y + amp * rng.standard_normal(x.size)
+    a, b = lattice_springs(lat)
+    fx, fy = np.zeros(x.size), np.zeros(x.size)
+    spring_forces(rx, ry, a, b, 17.3, lat.a, fx, fy)
+    gx, gy = np.full(x.size, np.nan), np.full(x.size, np.nan)
+    lattice_spring_forces(rx, ry, lat.nx, lat.ny, 17.3, lat.a, gx, gy, SpringWorkspace(x.size).g)
+    assert np.array_equal(fx.view(np.int64), gx.view(np.int64))
+    assert np.array_equal(fy.view(np.int64), gy.view(np.int64))

@@ -34,7 +34,7 @@ from numba import njit
 from .substrate import linear_stiffness
 
 __all__ = ["stability_limits", "rigid_bond_step", "explicit_bond_forces", "euler_move", "L0_PIN", "QuasiStaticSubstrate",
-           "rigid_bond_move_given_nodes"]
+           "rigid_bond_move_given_nodes", "rigid_bond_step_ws", "NodeWorkspace"]
 
 L0_PIN = 1e-9  # um: a bond shorter than this pins the vertex to the node (no pivot direction)
 
@@ -68,6 +68,140 @@ def rigid_bond_step(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, fnx, f
             Vy[j] = (m11[j] * b2[j] - m12[j] * b1[j]) / det
     return rigid_bond_move_given_nodes(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, Vx,
                                        Vy, mu, dt, bond_fx, bond_fy)
+
+
+class NodeWorkspace:
+    """Node-sized scratch arrays of :func:`rigid_bond_step_ws`, allocated once per lattice (a step
+    then allocates nothing node-sized). ``mark`` must be all False between steps (the kernel
+    clears what it set)."""
+
+    def __init__(self, n_nodes: int):
+        self.m11 = np.empty(n_nodes)
+        self.m12 = np.empty(n_nodes)
+        self.m22 = np.empty(n_nodes)
+        self.b1 = np.empty(n_nodes)
+        self.b2 = np.empty(n_nodes)
+        self.Vx = np.empty(n_nodes)
+        self.Vy = np.empty(n_nodes)
+        self.mark = np.zeros(n_nodes, np.bool_)
+        self.fnx = np.zeros(n_nodes)
+        self.fny = np.zeros(n_nodes)
+
+
+@njit(cache=True)
+def rigid_bond_step_ws(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, fnx, fny, node_fixed,
+                       mu, mu_s, substrate_moves, dt, bond_fx, bond_fy,
+                       m11, m12, m22, b1, b2, Vx, Vy, mark):
+    """:func:`rigid_bond_step` without node-sized temporaries, bit for bit the same arithmetic:
+    the 2 x 2 blocks are assembled and solved only at nodes that carry a bond (``mark``), every
+    other node takes the same expression with the blocks' initial values (mu_s I, b = F_j), and a
+    fixed substrate skips the node update. The workspace arrays (``NodeWorkspace``) need no
+    initial values except ``mark`` all False, which is restored on return."""
+    nn = rx.shape[0]
+    touched = np.empty(n_vert, np.int64)
+    nt = 0
+    for v in range(n_vert):
+        if not alive[v] or bound[v] == 0:
+            continue
+        j = node[v]
+        if not mark[j]:
+            mark[j] = True
+            touched[nt] = j
+            nt += 1
+            m11[j] = mu_s
+            m12[j] = 0.0
+            m22[j] = mu_s
+            b1[j] = fnx[j]
+            b2[j] = fny[j]
+        if l0[v] > L0_PIN:
+            dx = x[v] - rx[j]
+            dy = y[v] - ry[j]
+            d = math.sqrt(dx * dx + dy * dy)
+            nx_ = dx / d
+            ny_ = dy / d
+            fn = fx[v] * nx_ + fy[v] * ny_
+            m11[j] += mu * nx_ * nx_
+            m12[j] += mu * nx_ * ny_
+            m22[j] += mu * ny_ * ny_
+            b1[j] += fn * nx_
+            b2[j] += fn * ny_
+        else:
+            m11[j] += mu
+            m22[j] += mu
+            b1[j] += fx[v]
+            b2[j] += fy[v]
+    for t in range(nt):
+        j = touched[t]
+        Vx[j] = 0.0
+        Vy[j] = 0.0
+        if substrate_moves and not node_fixed[j]:
+            det = m11[j] * m22[j] - m12[j] * m12[j]
+            if not det <= 0.0:
+                Vx[j] = (m22[j] * b1[j] - m12[j] * b2[j]) / det
+                Vy[j] = (m11[j] * b2[j] - m12[j] * b1[j]) / det
+    # vertices (as rigid_bond_move_given_nodes; a bound vertex's node is marked)
+    dmax = 0.0
+    for v in range(n_vert):
+        if not alive[v]:
+            continue
+        if bound[v] == 0:
+            vx = fx[v] / mu
+            vy = fy[v] / mu
+        else:
+            j = node[v]
+            if l0[v] > L0_PIN:
+                dx = x[v] - rx[j]
+                dy = y[v] - ry[j]
+                d = math.sqrt(dx * dx + dy * dy)
+                nx_ = dx / d
+                ny_ = dy / d
+                vn = Vx[j] * nx_ + Vy[j] * ny_
+                fn = fx[v] * nx_ + fy[v] * ny_
+                vx = vn * nx_ + (fx[v] - fn * nx_) / mu
+                vy = vn * ny_ + (fy[v] - fn * ny_) / mu
+                bn = fn - mu * vn
+                bond_fx[v] = bn * nx_
+                bond_fy[v] = bn * ny_
+            else:
+                vx = Vx[j]
+                vy = Vy[j]
+                bond_fx[v] = fx[v] - mu * Vx[j]
+                bond_fy[v] = fy[v] - mu * Vy[j]
+        x[v] += vx * dt
+        y[v] += vy * dt
+        dd = math.sqrt(vx * vx + vy * vy) * dt
+        if dd > dmax or dd != dd:
+            dmax = dd if dd == dd else np.inf
+    # nodes: an unbonded free node solves (mu_s I) V = F_j, written as the 2 x 2 solve above
+    if substrate_moves:
+        z = 0.0
+        det0 = mu_s * mu_s - z * z
+        for j in range(nn):
+            if mark[j]:
+                rx[j] += Vx[j] * dt
+                ry[j] += Vy[j] * dt
+            elif not node_fixed[j] and not det0 <= 0.0:
+                vxj = (mu_s * fnx[j] - z * fny[j]) / det0
+                vyj = (mu_s * fny[j] - z * fnx[j]) / det0
+                rx[j] += vxj * dt
+                ry[j] += vyj * dt
+    for t in range(nt):
+        mark[touched[t]] = False
+    for v in range(n_vert):
+        if not alive[v] or bound[v] == 0:
+            continue
+        j = node[v]
+        if l0[v] > L0_PIN:
+            dx = x[v] - rx[j]
+            dy = y[v] - ry[j]
+            d = math.sqrt(dx * dx + dy * dy)
+            if d > 0.0:
+                x[v] = rx[j] + l0[v] * dx / d
+                y[v] = ry[j] + l0[v] * dy / d
+        else:
+            x[v] = rx[j]
+            y[v] = ry[j]
+    return dmax
 
 
 @njit(cache=True)

@@ -25,14 +25,15 @@ from . import topology
 from .adhesion import bind_all, step_probability, update_adhesions
 from .energy import cell_forces, purse_string_forces
 from .geometry import cell_geometry, cell_is_simple
-from .integrate import (QuasiStaticSubstrate, stability_limits, euler_move, explicit_bond_forces,
-                        rigid_bond_move_given_nodes, rigid_bond_step)
+from .integrate import (NodeWorkspace, QuasiStaticSubstrate, stability_limits, euler_move,
+                        explicit_bond_forces, rigid_bond_move_given_nodes, rigid_bond_step_ws)
 from .motility import (active_forces, purse_string_edges, segment_curvatures,
                        update_modes_curvature, update_modes_stochastic, wound_segments)
 from .params import Params
 from .rng import STREAM_BIND, STREAM_POLARITY, STREAM_SWITCH, STREAM_UNBIND, normals, uniforms
 from .state import SimState
-from .substrate import boundary_nodes, lattice_springs, make_lattice, spring_forces
+from .substrate import (SpringWorkspace, boundary_nodes, lattice_spring_forces, lattice_springs,
+                        make_lattice, spring_forces)
 from .tissue import make_wounded_tissue
 from .tissue_cache import cached_wounded_tissue
 
@@ -121,6 +122,11 @@ class Simulation:
         if st.lattice is None:
             setup_substrate(st, p, ip)
         self.substrate_moves = p.substrate == "elastic"
+        self.ws = NodeWorkspace(st.rx.shape[0])  # node-sized scratch of the step, allocated once
+        self.sws = SpringWorkspace(st.rx.shape[0])
+        # the springs of the lattice's own layout: forces by rows (lattice_spring_forces)
+        la, lb = lattice_springs(st.lattice)
+        self.lattice_layout = bool(np.array_equal(la, st.spring_a) and np.array_equal(lb, st.spring_b))
         self.quasistatic = None
         if p.substrate == "quasistatic":
             if p.integrator != "rigid_bonds":
@@ -269,10 +275,11 @@ class Simulation:
             dmax = 0.0
             for k in range(p.relax_substeps):
                 fx, fy, fnx, fny = self.forces(bs, self.seg, active=k == 0)
-                dmax = max(dmax, rigid_bond_step(
+                w = self.ws
+                dmax = max(dmax, rigid_bond_step_ws(
                     st.n_vert, st.alive, st.bound, st.node, st.l0, st.x, st.y, st.rx, st.ry, fx, fy,
                     fnx, fny, st.node_fixed, ip["mu"], ip["mu_s"], self.substrate_moves, ip["dt"],
-                    st.bond_fx, st.bond_fy))
+                    st.bond_fx, st.bond_fy, w.m11, w.m12, w.m22, w.b1, w.b2, w.Vx, w.Vy, w.mark))
         else:
             dmax = self._explicit_substeps(bs)
         if p.pin_outer:
@@ -334,10 +341,16 @@ class Simulation:
             active_forces(st.cells, st.cell_n, st.vc, st.vcn, v_flag, st.mode, st.theta, st.bound,
                           seg_cell, seg_start, seg_len, cx, cy, st.x, st.y, ip["mu"] * ip["v0"],
                           ip["f_p"], p.wound_self_propulsion, fx, fy, st.n_vert)
-        fnx = np.zeros(st.rx.shape[0])
-        fny = np.zeros(st.rx.shape[0])
-        if self.substrate_moves:
-            spring_forces(st.rx, st.ry, st.spring_a, st.spring_b, ip["k_s"], ip["a"], fnx, fny)
+        fnx, fny = self.ws.fnx, self.ws.fny  # reused (the same values as new zeroed arrays)
+        if self.substrate_moves and self.lattice_layout:
+            lat = st.lattice
+            lattice_spring_forces(st.rx, st.ry, lat.nx, lat.ny, ip["k_s"], ip["a"], fnx, fny,
+                                  self.sws.g)
+        else:
+            fnx.fill(0.0)
+            fny.fill(0.0)
+            if self.substrate_moves:
+                spring_forces(st.rx, st.ry, st.spring_a, st.spring_b, ip["k_s"], ip["a"], fnx, fny)
         return fx, fy, fnx, fny
 
     def _explicit_substeps(self, bs) -> float:

@@ -16,9 +16,13 @@ import math
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
+from llvmlite import ir
+from numba import njit, types
+from numba.core import cgutils
+from numba.extending import intrinsic
 
 __all__ = ["Lattice", "make_lattice", "lattice_springs", "linear_stiffness", "spring_forces",
+           "lattice_spring_forces", "SpringWorkspace",
            "spring_energy",
            "NodeGrid", "build_node_grid", "nearest_node", "nearest_node_lattice", "boundary_nodes"]
 
@@ -124,6 +128,103 @@ def spring_forces(rx, ry, sa, sb, k_s, a, fx, fy):
         fy[p] += c * dy
         fx[q] -= c * dx
         fy[q] -= c * dy
+
+
+@intrinsic
+def _fma(typingctx, a, b, c):
+    """a * b + c rounded once (LLVM's fma), for kernels that must reproduce a contraction the
+    compiler made in a fastmath kernel without giving the compiler that freedom elsewhere."""
+    sig = types.float64(types.float64, types.float64, types.float64)
+
+    def codegen(context, builder, signature, args):
+        d = ir.DoubleType()
+        fn = cgutils.get_or_insert_function(builder.module, ir.FunctionType(d, [d, d, d]),
+                                            "llvm.fma.f64")
+        return builder.call(fn, args)
+
+    return sig, codegen
+
+
+class SpringWorkspace:
+    """Per-spring scratch of :func:`lattice_spring_forces` (one array per spring family and
+    component, indexed by the spring's first node), allocated once per lattice."""
+
+    def __init__(self, n_nodes: int):
+        self.g = np.zeros((6, n_nodes))
+
+
+@njit(cache=True, error_model="numpy")
+def _spring_row(x0, y0, x1, y1, k_s, a, gx, gy):
+    # spring_forces' arithmetic as compiled with fastmath: l^2 = fma(dy, dy, dx dx), no other
+    # contraction (its c * dx has two uses); contiguous rows and no ZeroDivisionError branch
+    # (error_model numpy: a zero-length spring gives inf, where spring_forces raises), so this
+    # loop vectorises
+    for k in range(gx.shape[0]):
+        dx = x1[k] - x0[k]
+        dy = y1[k] - y0[k]
+        l = math.sqrt(_fma(dy, dy, dx * dx))
+        c = k_s * (l - a) / l
+        gx[k] = c * dx
+        gy[k] = c * dy
+
+
+@njit(cache=True)
+def lattice_spring_forces(rx, ry, nx, ny, k_s, a, fx, fy, g):
+    """Spring forces (nN) on every node of the triangular lattice ``make_lattice`` lays out,
+    with the springs ``lattice_springs`` lists, written to ``fx, fy`` (not added): bit for bit
+    :func:`spring_forces` into zeroed arrays (each node sums its six springs in the order of
+    the spring list), without the scatter. ``g``: (6, n_nodes) scratch (``SpringWorkspace``)."""
+    gEx, gEy, gLx, gLy, gRx, gRy = g[0], g[1], g[2], g[3], g[4], g[5]
+    # each spring once, stored at its first node: east (p, p+1), upper-left, upper-right
+    for j in range(ny):
+        b = j * nx
+        _spring_row(rx[b:b + nx - 1], ry[b:b + nx - 1], rx[b + 1:b + nx], ry[b + 1:b + nx], k_s, a,
+                    gEx[b:b + nx - 1], gEy[b:b + nx - 1])
+        if j + 1 < ny:
+            sh = j % 2
+            # upper-left of (i, j) is (i - 1 + sh, j + 1), for i >= 1 - sh
+            s0 = b + 1 - sh
+            n = nx - 1 + sh
+            q0 = s0 + nx - 1 + sh
+            _spring_row(rx[s0:s0 + n], ry[s0:s0 + n], rx[q0:q0 + n], ry[q0:q0 + n], k_s, a,
+                        gLx[s0:s0 + n], gLy[s0:s0 + n])
+            # upper-right of (i, j) is (i + sh, j + 1), for i <= nx - 1 - sh
+            n = nx - sh
+            q0 = b + nx + sh
+            _spring_row(rx[b:b + n], ry[b:b + n], rx[q0:q0 + n], ry[q0:q0 + n], k_s, a,
+                        gRx[b:b + n], gRy[b:b + n])
+    # each node sums its springs in spring-list order: east (as second node, then first), then
+    # upper-left (from the row below, then its own), then upper-right likewise
+    for j in range(ny):
+        base = j * nx
+        shd = (j - 1) % 2  # parity of the row below
+        sh = j % 2
+        for i in range(nx):
+            p = base + i
+            ax = 0.0
+            ay = 0.0
+            if i >= 1:
+                ax -= gEx[p - 1]
+                ay -= gEy[p - 1]
+            if i <= nx - 2:
+                ax += gEx[p]
+                ay += gEy[p]
+            if j >= 1 and i <= nx - 2 + shd:
+                q = p - nx + 1 - shd
+                ax -= gLx[q]
+                ay -= gLy[q]
+            if j + 1 < ny and i >= 1 - sh:
+                ax += gLx[p]
+                ay += gLy[p]
+            if j >= 1 and i >= shd:
+                q = p - nx - shd
+                ax -= gRx[q]
+                ay -= gRy[q]
+            if j + 1 < ny and i <= nx - 1 - sh:
+                ax += gRx[p]
+                ay += gRy[p]
+            fx[p] = ax
+            fy[p] = ay
 
 
 @njit(cache=True)
