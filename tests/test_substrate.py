@@ -54,3 +54,18 @@ def test_lattice_spring_forces_are_bit_identical_to_the_spring_list(x_lo, y_hi, 
     lattice_spring_forces(rx, ry, lat.nx, lat.ny, 17.3, lat.a, gx, gy, SpringWorkspace(x.size).g)
     assert np.array_equal(fx.view(np.int64), gx.view(np.int64))
     assert np.array_equal(fy.view(np.int64), gy.view(np.int64))
+
+
+def test_crop_lattice_keeps_the_nodes_and_covers_the_box():
+    from woundheal.substrate import crop_lattice
+
+    lat = make_lattice(-80, 70, -60, 75, 1.387)
+    x, y = lat.reference_positions()
+    for box in ((-70, 60, -50, 65), (-80, 70, -60, 75), (-20, 3, 10, 11)):
+        c = crop_lattice(lat, *box)
+        cx, cy = c.reference_positions()
+        # every cropped node is a node of the full lattice (to rounding; the first 200 checked)
+        k = np.argmin(np.abs(x[None, :] - cx[:200, None]) + np.abs(y[None, :] - cy[:200, None]), axis=1)
+        assert np.allclose(x[k], cx[:200], atol=1e-9) and np.allclose(y[k], cy[:200], atol=1e-9)
+        assert cx.min() <= box[0] and cx.max() >= box[1] and cy.min() <= box[2] and cy.max() >= box[3]
+        assert c.nx <= lat.nx and c.ny <= lat.ny

@@ -32,8 +32,8 @@ from .motility import (active_forces, purse_string_edges, segment_curvatures,
 from .params import Params
 from .rng import STREAM_BIND, STREAM_POLARITY, STREAM_SWITCH, STREAM_UNBIND, normals, uniforms
 from .state import SimState
-from .substrate import (SpringWorkspace, boundary_nodes, lattice_spring_forces, lattice_springs,
-                        make_lattice, spring_forces)
+from .substrate import (SpringWorkspace, boundary_nodes, crop_lattice, lattice_spring_forces,
+                        lattice_springs, make_lattice, spring_forces)
 from .tissue import make_wounded_tissue
 from .tissue_cache import cached_wounded_tissue
 
@@ -58,6 +58,35 @@ def _loops_signed_area(lv, lid, x, y):
 
 
 @njit(cache=True)
+def _wound_loops_area(loop_v, loop_id, loop_kind, x, y):
+    """Total area (um^2) of the wound loops (kind 1): ``-_loops_signed_area`` of their entries,
+    summed in the same order (bit for bit), without gathering them first."""
+    a2 = 0.0
+    n = loop_v.shape[0]
+    for q in range(n):
+        if loop_kind[loop_id[q]] != 1:
+            continue
+        u = loop_v[q]
+        nxt = q + 1
+        if nxt == n or loop_id[nxt] != loop_id[q]:
+            nxt = q
+            while nxt > 0 and loop_id[nxt - 1] == loop_id[q]:
+                nxt -= 1
+        v = loop_v[nxt]
+        a2 += x[u] * y[v] - x[v] * y[u]
+    return -(0.5 * a2)
+
+
+@njit(cache=True)
+def _count_flag(v_flag, n, value):
+    c = 0
+    for v in range(n):
+        if v_flag[v] == value:
+            c += 1
+    return c
+
+
+@njit(cache=True)
 def _first_folded_cell(cells, cell_n, x, y):
     for i in range(cell_n.shape[0]):
         if cell_n[i] > 0 and not cell_is_simple(cells, cell_n, x, y, i):
@@ -74,17 +103,28 @@ def _count_folded(cells, cell_n, x, y):
     return c
 
 
+MARGIN_A07 = 30.0  # um: the substrate margin of A07, whose lattice smaller margins crop
+
+
 class SimulationError(RuntimeError):
     """A run that went wrong: NaN, an inverted cell, a runaway displacement. The message names
     the step, the quantity and the parameters, and gives advice."""
 
 
 def setup_substrate(st: SimState, p: Params, ip: dict) -> None:
-    """The spring lattice under the tissue: bounding box plus ``substrate_margin`` (A07)."""
+    """The spring lattice under the tissue: bounding box plus ``substrate_margin`` (A07). A
+    margin below ``MARGIN_A07`` crops the A07 lattice (the same nodes, so the lattice's
+    registration on the tissue does not change with the margin; docs/accuracy.md)."""
     n = st.n_vert
     x, y = st.x[:n][st.alive[:n]], st.y[:n][st.alive[:n]]
     m = p.substrate_margin
-    lat = make_lattice(x.min() - m, x.max() + m, y.min() - m, y.max() + m, ip["a"])
+    box = (x.min(), x.max(), y.min(), y.max())
+    if m >= MARGIN_A07:
+        lat = make_lattice(box[0] - m, box[1] + m, box[2] - m, box[3] + m, ip["a"])
+    else:
+        M = MARGIN_A07
+        lat = crop_lattice(make_lattice(box[0] - M, box[1] + M, box[2] - M, box[3] + M, ip["a"]),
+                           box[0] - m, box[1] + m, box[2] - m, box[3] + m)
     st.lattice = lat
     st.r0x, st.r0y = lat.reference_positions()
     st.rx, st.ry = st.r0x.copy(), st.r0y.copy()
@@ -162,9 +202,7 @@ class Simulation:
     # ------------------------------------------------------------------ helpers
     def wound_area(self, bs) -> float:
         """Total wound area (um^2) of this step's wound loops at the current positions."""
-        kind, loop_v, loop_id = bs[4], bs[2], bs[3]
-        m = np.isin(loop_id, np.flatnonzero(kind == 1))
-        return float(-_loops_signed_area(loop_v[m], loop_id[m], self.st.x, self.st.y))
+        return float(_wound_loops_area(bs[2], bs[3], bs[4], self.st.x, self.st.y))
 
     def _check_stability(self) -> None:
         """Refuse a step that an explicit term cannot take (spec 3.16 item 5), naming the term
@@ -385,7 +423,7 @@ class Simulation:
         for s in range(n_max):
             self.step()
             A = self.wound_area(self.bs)
-            n_wound_v = int(np.sum(self.bs[1][:self.st.n_vert] == 1))
+            n_wound_v = int(_count_flag(self.bs[1], self.st.n_vert, 1))
             if math.isnan(t5) and A <= 0.05 * A0w:
                 t5 = self.st.t * 60.0
             done = A <= p.closure_fraction * A0w or n_wound_v <= 3

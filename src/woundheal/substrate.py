@@ -21,7 +21,7 @@ from numba import njit, types
 from numba.core import cgutils
 from numba.extending import intrinsic
 
-__all__ = ["Lattice", "make_lattice", "lattice_springs", "linear_stiffness", "spring_forces",
+__all__ = ["Lattice", "make_lattice", "crop_lattice", "lattice_springs", "linear_stiffness", "spring_forces",
            "lattice_spring_forces", "SpringWorkspace",
            "spring_energy",
            "NodeGrid", "build_node_grid", "nearest_node", "nearest_node_lattice", "boundary_nodes"]
@@ -57,6 +57,22 @@ def make_lattice(x_lo: float, x_hi: float, y_lo: float, y_hi: float, a: float) -
     x_min = 0.5 * (x_lo + x_hi) - 0.5 * (nx - 0.5) * a
     y_min = 0.5 * (y_lo + y_hi) - 0.5 * (ny - 1) * dy
     return Lattice(x_min, y_min, a, nx, ny)
+
+
+def crop_lattice(lat: Lattice, x_lo: float, x_hi: float, y_lo: float, y_hi: float) -> Lattice:
+    """The part of ``lat`` that covers the box [x_lo, x_hi] x [y_lo, y_hi] with one spare column
+    and row on every side (as ``make_lattice`` leaves): the same nodes, so a smaller lattice keeps
+    the registration of the larger one on the tissue. Rows are cropped in pairs, which keeps the
+    odd rows' half-spacing shift on the same rows. Never larger than ``lat``."""
+    dy = lat.a * math.sqrt(3.0) / 2.0
+    i0 = max(0, int(math.floor((x_lo - lat.x_min) / lat.a)) - 1)
+    i1 = min(lat.nx - 1, int(math.ceil((x_hi - lat.x_min) / lat.a)) + 1)
+    j0 = max(0, int(math.floor((y_lo - lat.y_min) / dy)) - 1)
+    j0 -= j0 % 2
+    j1 = min(lat.ny - 1, int(math.ceil((y_hi - lat.y_min) / dy)) + 1)
+    if i0 == 0 and j0 == 0 and i1 == lat.nx - 1 and j1 == lat.ny - 1:
+        return lat
+    return Lattice(lat.x_min + i0 * lat.a, lat.y_min + j0 * dy, lat.a, i1 - i0 + 1, j1 - j0 + 1)
 
 
 def lattice_springs(lat: Lattice) -> tuple[np.ndarray, np.ndarray]:

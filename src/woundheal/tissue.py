@@ -127,14 +127,15 @@ def _poly_centroid(poly):
 
 
 # ----------------------------------------------------------------------------- relaxation
-def _forces_free(st, ip, mu_v0, polar):
+def _forces_free(st, ip, mu_v0, polar, bs=None):
     fx = np.zeros(st.capacity)
     fy = np.zeros(st.capacity)
     cell_forces(st.cells, st.cell_n, st.x, st.y, ip["K"], ip["A0"], ip["Gamma"], ip["gamma"], fx, fy)
     if mu_v0 != 0.0 and polar:
         from .motility import active_forces
 
-        bs = topology.boundary(st)
+        if bs is None:
+            bs = topology.boundary(st)
         _, _, cx, cy = cell_geometry(st.cells, st.cell_n, st.x, st.y)
         empty = np.zeros(0, np.int64)
         active_forces(st.cells, st.cell_n, st.vc, st.vcn, bs[1], st.mode, st.theta, st.bound,
@@ -151,13 +152,19 @@ def relax(st, ip, n_steps, dt, mu_v0=0.0, D_r=0.0, rng=None, t1=True, constrain=
     """
     fmax = np.inf
     mu = ip["mu"]
+    bs = None
     for s in range(n_steps):
-        if s % refine_every == 0:
-            topology.refine(st, ip["L_max"], ip["L_min"], ip["L_star"])
+        if s % refine_every == 0 or bs is None:
+            # the boundary structure of the refined mesh serves the T1s and the forces (it
+            # changes only with the topology; traced again after a T1)
+            _, _, bs = topology.refine(st, ip["L_max"], ip["L_min"], ip["L_star"], bs=None,
+                                       return_boundary=True)
             if t1:
-                topology.t1_step(st, ip["L_star"], st.mode, ip["K"], ip["A0"], ip["Gamma"],
-                                 ip["gamma"], 0.0, L_new_min=ip["L_min"])
-        fx, fy = _forces_free(st, ip, mu_v0, True)
+                eu = topology.t1_step(st, ip["L_star"], st.mode, ip["K"], ip["A0"], ip["Gamma"],
+                                      ip["gamma"], 0.0, bs=bs, L_new_min=ip["L_min"])[0]
+                if eu.size:
+                    bs = topology.boundary(st)
+        fx, fy = _forces_free(st, ip, mu_v0, True, bs)
         n = st.n_vert
         alive = st.alive[:n]
         # cap the per-step move: the Voronoi start has very short edges with large forces
@@ -210,9 +217,10 @@ def fire_minimize(st: SimState, ip: dict, wound=None, max_iter: int = 3000, f_to
                 vx = np.zeros(st.capacity)
                 vy = np.zeros(st.capacity)
             if wound is not None:
-                _project(st, wound)
+                # the wound's vertices change only with the topology: traced here, once
                 bs = topology.boundary(st)
                 wv = np.flatnonzero(bs[1][:st.n_vert] == 1)
+                _project(st, wound, wv)
         fx = np.zeros(st.capacity)
         fy = np.zeros(st.capacity)
         cell_forces(st.cells, st.cell_n, st.x, st.y, ip["K"], ip["A0"], ip["Gamma"], ip["gamma"], fx, fy)
@@ -258,7 +266,7 @@ def fire_minimize(st: SimState, ip: dict, wound=None, max_iter: int = 3000, f_to
         st.x[:n] += dx * sc
         st.y[:n] += dy * sc
         if wv.size:
-            _project(st, wound)
+            _project(st, wound, wv)
     return fmax, it
 
 
@@ -268,10 +276,12 @@ def _mesh_cell_simple(st, i) -> bool:
     return bool(cell_is_simple(st.cells, st.cell_n, st.x, st.y, i))
 
 
-def _project(st, wound):
+def _project(st, wound, wv=None):
+    """Move the wound's vertices (``wv``, traced when None) radially onto the target curve."""
     shape, R, AR, eps = wound
-    bs = topology.boundary(st)
-    wv = np.flatnonzero(bs[1][:st.n_vert] == 1)
+    if wv is None:
+        bs = topology.boundary(st)
+        wv = np.flatnonzero(bs[1][:st.n_vert] == 1)
     phi = np.arctan2(st.y[wv], st.x[wv])
     r = wound_radius_at(phi, shape, R, AR, eps)
     st.x[wv] = r * np.cos(phi)
