@@ -185,6 +185,31 @@ def test_a_good_run_still_runs(tmp_path, monkeypatch, capsys):
     assert [p.name for p in out.parent.iterdir()] == ["run.nc"]
 
 
+def test_run_reuses_the_tissue_cache(tmp_path, monkeypatch, capsys):
+    """`woundheal run` builds the initial tissue once per (seed, tissue parameters) into its
+    cache and reads it back afterwards, bit-identically; --no-tissue-cache builds."""
+    import xarray as xr
+
+    monkeypatch.setattr(woundheal.simulation, "simulate", _REAL_SIMULATE)  # undo no_compute
+    monkeypatch.setenv("WOUNDHEAL_CACHE", str(tmp_path / "cache"))
+    args = ["run", "--set", "N=20", "--set", "R=6", "--set", "t_max=0.5", "--set", "relax_time=0",
+            "--quiet"]
+    runs = {}
+    for name, extra in (("cold", []), ("warm", []), ("none", ["--no-tissue-cache"]),
+                        ("dir", ["--tissue-cache", str(tmp_path / "own")])):
+        out = tmp_path / f"{name}.nc"
+        assert main(args + extra + ["--out", str(out)]) == 0
+        with xr.open_dataset(out) as ds:
+            runs[name] = ds.load()
+    capsys.readouterr()
+    assert len(list((tmp_path / "cache" / "tissues").glob("*.npz"))) == 1
+    assert len(list((tmp_path / "own").glob("*.npz"))) == 1
+    assert [int(runs[k].attrs["tissue_from_cache"]) for k in ("cold", "warm", "none", "dir")] == [0, 1, 0, 0]
+    for k in ("warm", "none", "dir"):
+        for v in runs["cold"].data_vars:
+            np.testing.assert_array_equal(runs["cold"][v].values, runs[k][v].values, err_msg=v)
+
+
 def test_output_problem_accepts_new_folders_and_leaves_nothing(tmp_path):
     target = tmp_path / "new" / "sub" / "run.nc"
     assert output_problem(target) is None

@@ -26,6 +26,11 @@ def add_subparser(sub) -> None:
     p.add_argument("--out", required=True, metavar="RUN.nc", help="trajectory file to write "
                    "(checked writable before the run; written to a temporary name, then renamed)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--tissue-cache", metavar="DIR", default=None,
+                   help="folder of cached initial tissues (bit-identical to a fresh build; default "
+                        "$WOUNDHEAL_CACHE/tissues or ~/.cache/woundheal/tissues)")
+    p.add_argument("--no-tissue-cache", action="store_true",
+                   help="build the initial tissue even when a cached one exists")
     p.set_defaults(func=_run)
 
     q = sub.add_parser("params", help="list every parameter with its default, unit and range")
@@ -86,7 +91,8 @@ def _run(args) -> int:
 
     t0 = time.perf_counter()
     try:
-        ds = simulate(params, seed=args.seed, progress=_progress_printer(args.quiet))
+        ds = simulate(params, seed=args.seed, progress=_progress_printer(args.quiet),
+                      tissue_cache=_tissue_cache(args))
     except SimulationError as e:
         if not args.quiet and sys.stderr.isatty():
             sys.stderr.write("\n")
@@ -100,6 +106,24 @@ def _run(args) -> int:
         "not closed by t_max = %.0f min (censored)" % params.t_max)
     print(f"{args.out}: {closed}; {ds.attrs['n_steps']} steps, {time.perf_counter() - t0:.1f} s wall")
     return 0
+
+
+def _tissue_cache(args):
+    """The tissue cache folder of ``woundheal run`` (None: build every time)."""
+    import os
+    from pathlib import Path
+
+    if args.no_tissue_cache:
+        return None
+    if args.tissue_cache:
+        return Path(args.tissue_cache)
+    root = Path(os.environ.get("WOUNDHEAL_CACHE") or Path.home() / ".cache" / "woundheal")
+    d = root / "tissues"
+    try:
+        d.mkdir(parents=True, exist_ok=True)
+    except OSError:  # no writable cache: build (speed only)
+        return None
+    return d
 
 
 def _params(args) -> int:

@@ -18,7 +18,6 @@ import math
 
 import numpy as np
 from numba import njit
-from scipy.spatial import Voronoi
 
 from .energy import cell_energy, cell_forces
 from .geometry import cell_geometry
@@ -80,6 +79,8 @@ def voronoi_tissue(n_cells: int, A0: float, n_lloyd: int, rng: np.random.Generat
     """A Voronoi patch of ``n_cells`` cells in a disk of area n_cells A0 (um), Lloyd-relaxed.
 
     Returns vertex coordinates and CCW loops (lists of vertex indices)."""
+    from scipy.spatial import Voronoi  # 0.3 s of import: only a build needs it, not a cached run
+
     R_d = math.sqrt(n_cells * A0 / math.pi)
     r = R_d * np.sqrt(rng.random(n_cells))
     ph = 2 * np.pi * rng.random(n_cells)
