@@ -22,7 +22,7 @@ from numba.core import cgutils
 from numba.extending import intrinsic
 
 __all__ = ["Lattice", "make_lattice", "crop_lattice", "lattice_springs", "linear_stiffness", "spring_forces",
-           "lattice_spring_forces", "SpringWorkspace",
+           "lattice_spring_forces", "lattice_spring_energy", "SpringWorkspace",
            "spring_energy",
            "NodeGrid", "build_node_grid", "nearest_node", "nearest_node_lattice", "boundary_nodes"]
 
@@ -241,6 +241,52 @@ def lattice_spring_forces(rx, ry, nx, ny, k_s, a, fx, fy, g):
                 ay += gRy[p]
             fx[p] = ax
             fy[p] = ay
+
+
+@njit(cache=True, error_model="numpy")
+def _energy_row(x0, y0, x1, y1, k_s, a, e):
+    # spring_energy's arithmetic (no fastmath there: no contraction) per spring, vectorised
+    for k in range(e.shape[0]):
+        dx = x1[k] - x0[k]
+        dy = y1[k] - y0[k]
+        d = math.sqrt(dx * dx + dy * dy) - a
+        e[k] = 0.5 * k_s * d * d
+
+
+@njit(cache=True)
+def lattice_spring_energy(rx, ry, nx, ny, k_s, a, g):
+    """:func:`spring_energy` of the ``lattice_springs`` of a ``make_lattice`` layout, bit for
+    bit: the springs' energies by rows (vectorised) into ``g`` (``SpringWorkspace``), then summed
+    one by one in spring-list order (east springs row by row, then upper-left, then upper-right)."""
+    eE, eL, eR = g[0], g[2], g[4]
+    for j in range(ny):
+        b = j * nx
+        _energy_row(rx[b:b + nx - 1], ry[b:b + nx - 1], rx[b + 1:b + nx], ry[b + 1:b + nx], k_s, a,
+                    eE[b:b + nx - 1])
+        if j + 1 < ny:
+            sh = j % 2
+            s0 = b + 1 - sh
+            n = nx - 1 + sh
+            q0 = s0 + nx - 1 + sh
+            _energy_row(rx[s0:s0 + n], ry[s0:s0 + n], rx[q0:q0 + n], ry[q0:q0 + n], k_s, a,
+                        eL[s0:s0 + n])
+            n = nx - sh
+            q0 = b + nx + sh
+            _energy_row(rx[b:b + n], ry[b:b + n], rx[q0:q0 + n], ry[q0:q0 + n], k_s, a, eR[b:b + n])
+    e = 0.0
+    for j in range(ny):
+        b = j * nx
+        for i in range(nx - 1):
+            e += eE[b + i]
+    for j in range(ny - 1):
+        b = j * nx
+        for i in range(1 - j % 2, nx):
+            e += eL[b + i]
+    for j in range(ny - 1):
+        b = j * nx
+        for i in range(0, nx - j % 2):
+            e += eR[b + i]
+    return e
 
 
 @njit(cache=True)

@@ -191,15 +191,35 @@ def _dy(f, iy, ix, nyg, nxg, h):
     return (f[(iy + 1) * nxg + ix] - f[(iy - 1) * nxg + ix]) / (2.0 * h)
 
 
+@njit(cache=True, error_model="numpy")
+def _se_row_interior(gx, gy, r, nxg, h, lam, mu, u):
+    # the interior points of one interior grid row: _strain_energy's density, branch-free so it
+    # vectorises (the same operations per point; error_model numpy only drops the h = 0 check)
+    for ix in range(1, nxg - 1):
+        k = r + ix
+        exx = (gx[k + 1] - gx[k - 1]) / (2.0 * h)
+        eyy = (gy[k + nxg] - gy[k - nxg]) / (2.0 * h)
+        exy = 0.5 * ((gx[k + nxg] - gx[k - nxg]) / (2.0 * h) + (gy[k + 1] - gy[k - 1]) / (2.0 * h))
+        tr = exx + eyy
+        u[ix] = 0.5 * lam * tr * tr + mu * (exx * exx + eyy * eyy + 2.0 * exy * exy)
+
+
 @njit(cache=True)
 def _strain_energy(ux, uy, tri, w, nyg, nxg, h, lam, mu, h_s):
     n = nyg * nxg
     gx = np.empty(n)
     gy = np.empty(n)
     _interp(ux, uy, tri, w, gx, gy)
+    u = np.empty(nxg)
     tot = 0.0
     for iy in range(nyg):
+        interior = 0 < iy < nyg - 1 and nxg > 2
+        if interior:
+            _se_row_interior(gx, gy, iy * nxg, nxg, h, lam, mu, u)
         for ix in range(nxg):
+            if interior and 0 < ix < nxg - 1:
+                tot += u[ix]
+                continue
             exx = _dx(gx, iy, ix, nyg, nxg, h)
             eyy = _dy(gy, iy, ix, nyg, nxg, h)
             exy = 0.5 * (_dy(gx, iy, ix, nyg, nxg, h) + _dx(gy, iy, ix, nyg, nxg, h))

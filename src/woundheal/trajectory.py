@@ -17,7 +17,7 @@ from .atomic import atomic_write
 from .energy import purse_string_energy, tissue_energy
 from .geometry import cell_geometry
 from .motility import PS, purse_string_edges
-from .substrate import spring_energy
+from .substrate import lattice_spring_energy, spring_energy
 
 __all__ = ["Recorder", "write", "read"]
 
@@ -106,8 +106,12 @@ class Recorder:
         s["adhesion_energy"].append(
             bond_energy(st.alive, n, st.x, st.y, st.rx, st.ry, st.bound, st.node, st.l0, ip["k_f"])
             if p.integrator == "explicit" else 0.0)
-        s["substrate_spring_energy"].append(
-            spring_energy(st.rx, st.ry, st.spring_a, st.spring_b, ip["k_s"], ip["a"]))
+        if getattr(sim, "lattice_layout", False):  # the same sum by lattice rows (bit for bit)
+            lat = st.lattice
+            e_sp = lattice_spring_energy(st.rx, st.ry, lat.nx, lat.ny, ip["k_s"], ip["a"], sim.sws.g)
+        else:
+            e_sp = spring_energy(st.rx, st.ry, st.spring_a, st.spring_b, ip["k_s"], ip["a"])
+        s["substrate_spring_energy"].append(e_sp)
         se = math.nan
         if self._se is not None and self.n_frames % p.strain_energy_every == 0 and p.substrate != "rigid":
             se = float(self._se(st.rx - st.r0x, st.ry - st.r0y, st.lattice, ip["E_s"], ip["nu"],
