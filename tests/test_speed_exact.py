@@ -13,15 +13,18 @@ import pytest
 
 from woundheal import Params, simulate
 
+#: substrate_margin = 30 um everywhere: the pins predate the default of 10 um, an approximation
+#: with its measured error in docs/accuracy.md ("Substrate margin")
+M30 = dict(substrate_margin=30.0)
 CASES = {
     # the calibrated default to closure (T1s, purse-string switching, substrate every 10th frame)
-    "default_to_closure": dict(output_substrate=True, substrate_every=10),
-    "rigid": dict(substrate="rigid", t_max=6.0),
-    "purse_string_kp1000": dict(k_p=1000.0, t_max=6.0, output_substrate=True),
-    "t1_small_tissue": dict(N=60, R=10.0, t_max=20.0, output_substrate=True),
-    "explicit": dict(reading="literal", integrator="explicit", explicit_substeps=40, t_max=0.3,
+    "default_to_closure": dict(M30, output_substrate=True, substrate_every=10),
+    "rigid": dict(M30, substrate="rigid", t_max=6.0),
+    "purse_string_kp1000": dict(M30, k_p=1000.0, t_max=6.0, output_substrate=True),
+    "t1_small_tissue": dict(M30, N=60, R=10.0, t_max=20.0, output_substrate=True),
+    "explicit": dict(M30, reading="literal", integrator="explicit", explicit_substeps=40, t_max=0.3,
                      output_substrate=True),
-    "quasistatic": dict(substrate="quasistatic", t_max=1.2),
+    "quasistatic": dict(M30, substrate="quasistatic", t_max=1.2),
 }
 
 PINS = {  # recorded on main at 38c1d4d
