@@ -43,6 +43,57 @@ def fresh_process_times() -> dict:
     return out
 
 
+#: a default run to closure in a fresh process, as `woundheal run` does it (tissue cache), timed
+#: from the interpreter's start: import, start-up (tissue from the cache, substrate, kernels
+#: loaded by the first step), the run, and the process wall time seen from outside
+_RUN_CODE = """
+import sys, time
+t0 = time.perf_counter()
+import woundheal
+from woundheal import Params
+from woundheal.simulation import Simulation
+from woundheal.trajectory import Recorder
+t1 = time.perf_counter()
+sim = Simulation(Params(output_geometry=True), 0, tissue_cache=sys.argv[1])
+rec = Recorder(sim)
+sim.step()
+t2 = time.perf_counter()
+sim.run(rec)
+ds = rec.to_dataset(sim)
+t3 = time.perf_counter()
+print(t1 - t0, t2 - t1, t3 - t2, int(ds.attrs['n_steps']), float(ds.closure_time),
+      int(ds.attrs['tissue_from_cache']))
+"""
+
+
+def fresh_default_run(cache: str, n: int = 3) -> list:
+    """[(process wall, import, start-up, run, steps, t_c, from cache)] of ``n`` fresh processes
+    (the numba cache and the tissue cache warm: one unmeasured process fills them)."""
+    subprocess.run([sys.executable, "-c", _RUN_CODE, cache], capture_output=True, check=True)
+    res = []
+    for _ in range(n):
+        t = time.perf_counter()
+        r = subprocess.run([sys.executable, "-c", _RUN_CODE, cache], capture_output=True, text=True,
+                           check=True)
+        wall = time.perf_counter() - t
+        v = r.stdout.split()
+        res.append((wall, float(v[0]), float(v[1]), float(v[2]), int(v[3]), float(v[4]), int(v[5])))
+    return res
+
+
+def full_step_ms(p, n=100, warm=10):
+    """Mean wall time (ms) of ``Simulation.step`` at ``p`` (seed 0), after ``warm`` steps."""
+    from woundheal.simulation import Simulation
+
+    s = Simulation(p, 0)
+    for _ in range(warm):
+        s.step()
+    t = time.perf_counter()
+    for _ in range(n):
+        s.step()
+    return 1e3 * (time.perf_counter() - t) / n, s
+
+
 def evolver_ms_per_eval(n_eval=100) -> float | None:
     exe = shutil.which("evolver")
     gen = SHARED / "anchors" / "gen_fe.py"
@@ -115,6 +166,7 @@ def step_profile(sim, n=200) -> dict:
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="skip the full run to closure")
+    ap.add_argument("--big", action="store_true", help="also time a step at 10,000 cells")
     ap.add_argument("--tyssue-python", help="a Python with tyssue installed (../shared/anchors/setup.sh)")
     args = ap.parse_args()
 
@@ -125,33 +177,58 @@ def main():
     from woundheal.energy import cell_forces
     from woundheal.simulation import Simulation
 
+    print(f"load average at start: {' '.join(f'{v:.2f}' for v in os.getloadavg())}")
     print("== fresh processes (numba cache empty, then warm) ==")
     fp = fresh_process_times()
     for k, (imp, build, step) in fp.items():
         print(f"  {k:5s}: import {imp:.2f} s, build tissue+substrate {build:.2f} s, first step {step:.3f} s, "
               f"start-up to first step {imp + build + step:.2f} s")
+    if not args.quick:
+        print("== goal 1: a default run to closure in a fresh process, caches warm (tissue cache as "
+              "`woundheal run`) ==")
+        with tempfile.TemporaryDirectory() as cache:
+            for wall, imp, start, run, n, tc, hit in fresh_default_run(cache):
+                print(f"  process {wall:.2f} s wall: import {imp:.2f} s + start-up (cached tissue, "
+                      f"substrate, first step) {start:.2f} s + run {run:.2f} s ({n} steps, t_c = "
+                      f"{tc:.1f} min, tissue from cache: {bool(hit)}); interpreter and exit "
+                      f"{wall - imp - start - run:.2f} s")
 
     print("== default scene ==")
+    run_step = None
     if not args.quick:
-        t0 = time.perf_counter()
-        ds = woundheal.simulate(Params(output_geometry=False), seed=0)
-        wall = time.perf_counter() - t0
+        simulate_cached = woundheal.simulate
+        with tempfile.TemporaryDirectory() as cache:
+            simulate_cached(Params(t_max=0.6), seed=0, tissue_cache=cache)
+            t0 = time.perf_counter()
+            ds = simulate_cached(Params(), seed=0, tissue_cache=cache)
+            wall = time.perf_counter() - t0
         n = int(ds.attrs["n_steps"])
         tsim = float(ds.time[-1])
-        print(f"  one run: {wall:.2f} s wall ({ds.attrs['tissue_time_s']:.2f} s building the tissue), "
-              f"{n} steps, closed={bool(ds.attrs['closed'])}, t_end={tsim:.1f} min")
-        print(f"  {tsim / wall:.2f} simulated min per wall s; {n / (wall - ds.attrs['tissue_time_s']):.0f} steps/s")
+        run_step = 1e3 * (wall - ds.attrs["tissue_time_s"]) / n
+        print(f"  one run (geometry recorded, tissue cached): {wall:.2f} s wall ({ds.attrs['tissue_time_s']:.2f} s "
+              f"tissue), {n} steps, closed={bool(ds.attrs['closed'])}, t_end={tsim:.1f} min; "
+              f"{run_step:.3f} ms per step averaged over the run (recording included)")
     print(f"  peak memory (this process so far): {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024:.0f} MiB")
     sim = Simulation(Params(), 0)
     for _ in range(20):
         sim.step()
     prof = step_profile(sim)
     print("  per step (ms): " + ", ".join(f"{k} {v:.3f}" for k, v in prof.items()))
+    from woundheal.trajectory import Recorder
 
-    print("== force evaluation and step, 150 and 1000 cells ==")
+    rec = Recorder(sim)
+    rec.record(sim)
+    t = time.perf_counter()
+    for _ in range(50):
+        rec.record(sim)
+    print(f"  Recorder.record: {1e3 * (time.perf_counter() - t) / 50:.3f} ms per frame "
+          f"(every {sim.p.frame_interval} steps)")
+
+    print("== goal 2: one step at 150 cells against Evolver and tyssue; goal 3: cost per step ==")
     ev = evolver_ms_per_eval()
-    for N in (150, 1000):
-        s = Simulation(Params(N=N, R=15.0 if N == 150 else 30.0), 0)
+    sizes = [(150, 15.0), (1000, 30.0)] + ([(10000, 60.0)] if args.big else [])
+    for N, R in sizes:
+        t_step, s = full_step_ms(Params(N=N, R=R), n=100 if N <= 1000 else 20)
         st = s.st
         fx = np.zeros(st.capacity)
         fy = np.zeros(st.capacity)
@@ -163,19 +240,14 @@ def main():
             fy[:] = 0
             cell_forces(st.cells, st.cell_n, st.x, st.y, ip["K"], ip["A0"], ip["Gamma"], ip["gamma"], fx, fy)
         t_force = 1e3 * (time.perf_counter() - t) / 200
-        for _ in range(5):
-            s.step()
-        t = time.perf_counter()
-        for _ in range(50):
-            s.step()
-        t_step = 1e3 * (time.perf_counter() - t) / 50
         print(f"  N={st.n_cells}: {st.n_vert} vertices, {st.rx.size} substrate nodes: cell forces {t_force:.3f} ms, "
-              f"full step (with substrate, adhesions, topology) {t_step:.2f} ms")
+              f"full step (with substrate, adhesions, topology) {t_step:.3f} ms = "
+              f"{1e3 * t_step / st.n_vert:.2f} us per vertex, {1e6 * t_step / st.rx.size:.1f} ns per node")
         if N == 150:
             if ev:
                 print(f"    Surface Evolver m 0; g on 144 cells / 336 vertices (measured now): {ev:.2f} ms -> "
-                      f"ratio Evolver/ours (force evaluation) {ev / t_force:.0f}x, per vertex "
-                      f"{ev / 336 * 1e3:.1f} vs {t_force / st.n_vert * 1e3:.2f} us")
+                      f"Evolver / our full step {ev / t_step:.0f}x (goal >= 40x); Evolver / our cell "
+                      f"forces {ev / t_force:.0f}x")
             else:
                 print("    Surface Evolver not available: no ratio")
             if args.tyssue_python:
@@ -183,9 +255,18 @@ def main():
                                    capture_output=True, text=True)
                 print("    tyssue (measured now):", r.stdout.strip().replace("\n", "; "))
             else:
-                print(f"    tyssue explicit step on 154 cells: 23-33 ms (reference-systems.md, not measured "
-                      f"here) -> ratio tyssue/ours about {23 / t_step:.0f}-{33 / t_step:.0f}x (our step "
-                      f"includes the substrate and adhesions tyssue lacks)")
+                print(f"    tyssue explicit step on 154 cells: 23.6 ms (../shared/anchors/README.md, not "
+                      f"measured here: no tyssue installed) -> tyssue / our full step about "
+                      f"{23.6 / t_step:.0f}x (goal >= 100x; our step includes the substrate and "
+                      f"adhesions tyssue lacks)")
+            if run_step:
+                print(f"    whole run's mean step / this step: {run_step / t_step:.2f} (goal <= 1.3)")
+            for m in (30.0, 10.0, 5.0):
+                tm, sm = full_step_ms(Params(substrate_margin=m), n=100)
+                print(f"    substrate_margin {m:g} um: {sm.st.rx.size} nodes, full step {tm:.3f} ms")
+            tm, sm = full_step_ms(Params(substrate="rigid"), n=100)
+            print(f"    substrate rigid: full step {tm:.3f} ms")
+    print(f"load average at end: {' '.join(f'{v:.2f}' for v in os.getloadavg())}")
 
 
 if __name__ == "__main__":
