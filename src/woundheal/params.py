@@ -132,7 +132,7 @@ class Params:
                         spec="3.9", choices=("stochastic", "curvature"))
     kappa_star: float = _f(0.05, "um^-1", -10.0, 10.0, "curvature-sensing threshold", spec="A17")
     # --- tissue ---
-    N: int = _f(150, "cells", 3, 5000, "cells remaining after wounding (A06)", spec="A06", kind="int")
+    N: int = _f(150, "cells", 3, 10000, "cells remaining after wounding (A06)", spec="A06", kind="int")
     n_lloyd: int = _f(5, "-", 0, 100, "Lloyd iterations of the initial Voronoi tissue", spec="A06", kind="int")
     relax_time: float = _f(30.0, "min", 0.0, 600.0, "active pre-wound relaxation", spec="A06")
     pin_outer: bool = _f(False, "-", doc="pin the tissue's outer boundary (A05 alternative)",
