@@ -132,3 +132,22 @@ def test_the_build_runs_blas_on_one_thread_and_restores_it():
     with unittest.mock.patch.object(tissue, "_wounded_tissue_once", spy):
         tissue.make_wounded_tissue(Params(**SMALL).resolved(), np.random.default_rng(0))
     assert seen == [1] and get() == before
+
+
+def test_lloyd_centroids_match_numpy_bit_for_bit():
+    """The batched centroids of the Voronoi build equal the per-polygon numpy ones exactly
+    (numpy's pairwise sums), including long and degenerate regions left to numpy."""
+    rng = np.random.default_rng(2)
+    sizes = list(range(3, 40)) + [127, 128, 129, 300]
+    verts = rng.standard_normal((5000, 2)) * 30
+    regs = [rng.integers(-1, 5000, n) for n in sizes for _ in range(20)]
+    regs.append(np.array([3, 3, 3, 3]))  # zero area: the vertices' mean
+    flat = np.concatenate(regs).astype(np.int64)
+    starts = np.cumsum([0] + [r.size for r in regs]).astype(np.int64)
+    out = np.full((len(regs), 2), np.nan)
+    small = tissue._poly_centroids(verts, flat, starts, out)
+    for i in np.flatnonzero(small):
+        out[i] = tissue._poly_centroid(verts[regs[i]])
+    ref = np.array([tissue._poly_centroid(verts[r]) for r in regs])
+    assert np.array_equal(out.view(np.int64), ref.view(np.int64))
+    assert small[-1] and small[[i for i, r in enumerate(regs) if r.size > 128]].all()

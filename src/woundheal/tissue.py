@@ -90,11 +90,11 @@ def voronoi_tissue(n_cells: int, A0: float, n_lloyd: int, rng: np.random.Generat
         vor = Voronoi(np.vstack([pts, _mirror(pts, R_d)]))
         if it == n_lloyd:
             break
+        flat, starts = _regions(vor, n_cells)
         new = np.empty_like(pts)
-        for i in range(n_cells):
-            reg = vor.regions[vor.point_region[i]]
-            poly = vor.vertices[reg]
-            new[i] = _poly_centroid(poly)
+        small = _poly_centroids(vor.vertices, flat, starts, new)
+        for i in np.flatnonzero(small):  # degenerate (the vertices' mean) or > PW_BLOCK vertices
+            new[i] = _poly_centroid(vor.vertices[vor.regions[vor.point_region[i]]])
         rr = np.hypot(new[:, 0], new[:, 1])
         scale = np.minimum(1.0, 0.999 * R_d / np.maximum(rr, 1e-12))
         pts = new * scale[:, None]
@@ -111,11 +111,119 @@ def voronoi_tissue(n_cells: int, A0: float, n_lloyd: int, rng: np.random.Generat
         inv[v] = k
     xy = vor.vertices[inv]
     x, y = xy[:, 0].copy(), xy[:, 1].copy()
-    for loop in loops:
-        px, py = x[loop], y[loop]
-        if np.sum(px * np.roll(py, -1) - np.roll(px, -1) * py) < 0:
+    lflat = np.fromiter((v for loop in loops for v in loop), np.int64)
+    lstarts = np.cumsum([0] + [len(loop) for loop in loops]).astype(np.int64)
+    a2 = _loop_cross_sums(x, y, lflat, lstarts)
+    for loop, s in zip(loops, a2):
+        if s != s:  # a loop too long for _np_sum
+            px, py = x[loop], y[loop]
+            s = np.sum(px * np.roll(py, -1) - np.roll(px, -1) * py)
+        if s < 0:
             loop.reverse()
     return x, y, loops
+
+
+def _regions(vor, n_cells):
+    """The Voronoi regions of the first ``n_cells`` points, flattened: (vertex indices, offsets)."""
+    regs = [vor.regions[k] for k in vor.point_region[:n_cells]]
+    starts = np.cumsum([0] + [len(r) for r in regs]).astype(np.int64)
+    flat = np.fromiter((v for r in regs for v in r), np.int64, count=int(starts[-1]))
+    return flat, starts
+
+
+PW_BLOCK = 128  # numpy's pairwise-sum block: _np_sum reproduces sums of up to this many terms
+
+
+@njit(cache=True)
+def _np_sum(a, lo, n):
+    """numpy's sum of a[lo:lo + n], n <= PW_BLOCK, bit for bit: 0 + its pairwise summation
+    (8 accumulators; numpy/_core/src/umath/loops_utils.h.src). Not recursive: longer loops are
+    left to numpy by the callers (a cached recursive numba function crashes when loaded)."""
+    if n < 8:
+        res = 0.0
+        for i in range(n):
+            res += a[lo + i]
+        return res
+    r0, r1, r2, r3 = a[lo], a[lo + 1], a[lo + 2], a[lo + 3]
+    r4, r5, r6, r7 = a[lo + 4], a[lo + 5], a[lo + 6], a[lo + 7]
+    i = 8
+    while i < n - (n % 8):
+        r0 += a[lo + i]
+        r1 += a[lo + i + 1]
+        r2 += a[lo + i + 2]
+        r3 += a[lo + i + 3]
+        r4 += a[lo + i + 4]
+        r5 += a[lo + i + 5]
+        r6 += a[lo + i + 6]
+        r7 += a[lo + i + 7]
+        i += 8
+    res = ((r0 + r1) + (r2 + r3)) + ((r4 + r5) + (r6 + r7))
+    while i < n:
+        res += a[lo + i]
+        i += 1
+    return res
+
+
+@njit(cache=True)
+def _cross_terms(px, py, idx, s, n, cr):
+    # cr = x * roll(y, -1) - roll(x, -1) * y of the loop idx[s:s + n], elementwise as numpy
+    for k in range(n):
+        u = idx[s + k]
+        w = idx[s + (k + 1) % n]
+        cr[k] = px[u] * py[w] - px[w] * py[u]
+
+
+@njit(cache=True)
+def _poly_centroids(verts, flat, starts, out):
+    """``_poly_centroid`` of every region (vertex rows ``flat[starts[i]:starts[i + 1]]`` of
+    ``verts``) into ``out``, bit for bit; returns the mask of the regions left for the caller:
+    |area| < 1e-12 (the vertices' mean) or more than PW_BLOCK vertices."""
+    nc = starts.shape[0] - 1
+    small = np.zeros(nc, np.bool_)
+    px = verts[:, 0].copy()
+    py = verts[:, 1].copy()
+    cr = np.empty(PW_BLOCK)
+    tx = np.empty(PW_BLOCK)
+    for i in range(nc):
+        s = starts[i]
+        n = starts[i + 1] - s
+        if n > PW_BLOCK:
+            small[i] = True
+            continue
+        _cross_terms(px, py, flat, s, n, cr)
+        a = _np_sum(cr, 0, n) / 2
+        if abs(a) < 1e-12:
+            small[i] = True
+            continue
+        for k in range(n):
+            u = flat[s + k]
+            w = flat[s + (k + 1) % n]
+            tx[k] = (px[u] + px[w]) * cr[k]
+        out[i, 0] = _np_sum(tx, 0, n) / (6 * a)
+        for k in range(n):
+            u = flat[s + k]
+            w = flat[s + (k + 1) % n]
+            tx[k] = (py[u] + py[w]) * cr[k]
+        out[i, 1] = _np_sum(tx, 0, n) / (6 * a)
+    return small
+
+
+@njit(cache=True)
+def _loop_cross_sums(x, y, flat, starts):
+    """np.sum(px * roll(py, -1) - roll(px, -1) * py) of every loop, bit for bit (NaN for a
+    loop of more than PW_BLOCK vertices: the caller sums it with numpy)."""
+    nc = starts.shape[0] - 1
+    out = np.empty(nc)
+    cr = np.empty(PW_BLOCK)
+    for i in range(nc):
+        s = starts[i]
+        n = starts[i + 1] - s
+        if n > PW_BLOCK:
+            out[i] = np.nan
+            continue
+        _cross_terms(x, y, flat, s, n, cr)
+        out[i] = _np_sum(cr, 0, n)
+    return out
 
 
 def _poly_centroid(poly):
