@@ -114,7 +114,8 @@ def step_profile(sim, n=200) -> dict:
     """Time per call of each part of a step (ms), by wrapping the kernels the step calls."""
     import woundheal.simulation as S
 
-    names = ["update_adhesions", "wound_segments", "update_modes_stochastic", "rigid_bond_step_ws"]
+    names = ["update_adhesions", "wound_segments", "update_modes_stochastic", "rigid_bond_step_ws",
+             "lattice_spring_forces"]
     acc = {}
     orig = {}
     for nm in names:
