@@ -26,7 +26,16 @@ def main():
     ap.add_argument("--sizes", default="150,1000,10000")
     ap.add_argument("--run-big", action="store_true", help="run the largest size to closure")
     ap.add_argument("--out", default=str(REPO / "docs" / "figures" / "scaling.png"))
+    ap.add_argument("--replot", action="store_true",
+                    help="redraw the figure from the measurements saved beside it (.csv)")
     args = ap.parse_args()
+    csv = Path(args.out).with_suffix(".csv")
+    if args.replot:
+        import numpy as np
+
+        rows = [tuple(r) for r in np.loadtxt(csv, delimiter=",", skiprows=1, ndmin=2)]
+        load = csv.read_text().splitlines()[0].split("load ")[-1]
+        return plot(rows, args.out, load)
     from woundheal import Params
     from woundheal.simulation import Simulation
 
@@ -62,8 +71,19 @@ def main():
     for c, v, nn, b, m in rows[1:]:
         print(f"  {c0} -> {c} cells: step x{m / m0:.1f} for cells x{c / c0:.1f}, vertices x{v / v0:.1f}, "
               f"nodes x{nn / n0:.1f} (exponent in cells {math.log(m / m0) / math.log(c / c0):.2f})")
+    load = f"{os.getloadavg()[0]:.1f}"
     print(f"load average at end: {' '.join(f'{v:.2f}' for v in os.getloadavg())}")
+    Path(csv).parent.mkdir(parents=True, exist_ok=True)
+    with open(csv, "w") as fh:
+        fh.write(f"# cells,vertices,nodes,build_s,step_ms; load {load}\n")
+        for r in rows:
+            fh.write(",".join(f"{v:g}" for v in r) + "\n")
+    plot(rows, args.out, load)
+
+
+def plot(rows, out, load):
     import matplotlib
+    import matplotlib.ticker
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -77,15 +97,16 @@ def main():
         for x, y, r in zip(xs, ys, rows):
             ax.annotate(f"{y:.2g} ms", (x, y), textcoords="offset points", xytext=(4, -10), fontsize=7)
         ax.set_xlabel(lab)
+        ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
         ax.set_ylabel("ms per step")
         ax.grid(True, which="both", lw=0.3)
     axs[0].legend(fontsize=7)
-    fig.suptitle("Cost of one step (default scene, wound R = 15/30/60 um; benchmarks/bench_scaling.py)",
-                 fontsize=8)
+    fig.suptitle("Cost of one step (default scene, wound R = 15/30/60 um; 2 cores, load average "
+                 f"{load}; benchmarks/bench_scaling.py)", fontsize=8)
     fig.tight_layout()
-    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(args.out, dpi=130)
-    print(f"figure: {args.out}")
+    Path(out).parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=130)
+    print(f"figure: {out}")
 
 
 if __name__ == "__main__":
