@@ -115,7 +115,7 @@ def step_profile(sim, n=200) -> dict:
     import woundheal.simulation as S
 
     names = ["update_adhesions", "wound_segments", "update_modes_stochastic", "rigid_bond_step_ws",
-             "lattice_spring_forces"]
+             "lattice_spring_forces_rows"]
     acc = {}
     orig = {}
     for nm in names:

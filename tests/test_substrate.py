@@ -54,6 +54,13 @@ def test_lattice_spring_forces_are_bit_identical_to_the_spring_list(x_lo, y_hi, 
     lattice_spring_forces(rx, ry, lat.nx, lat.ny, 17.3, lat.a, gx, gy, SpringWorkspace(x.size).g)
     assert np.array_equal(fx.view(np.int64), gx.view(np.int64))
     assert np.array_equal(fy.view(np.int64), gy.view(np.int64))
+    from woundheal.substrate import RowWorkspace, lattice_spring_forces_rows
+
+    rw = RowWorkspace(lat.nx)
+    hx, hy = np.full(x.size, np.nan), np.full(x.size, np.nan)
+    lattice_spring_forces_rows(rx, ry, lat.nx, lat.ny, 17.3, lat.a, hx, hy, rw.gE, rw.gL, rw.gR)
+    assert np.array_equal(fx.view(np.int64), hx.view(np.int64))
+    assert np.array_equal(fy.view(np.int64), hy.view(np.int64))
     from woundheal.substrate import lattice_spring_energy, spring_energy
 
     e = lattice_spring_energy(rx, ry, lat.nx, lat.ny, 17.3, lat.a, SpringWorkspace(x.size).g)

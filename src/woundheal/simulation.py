@@ -32,8 +32,8 @@ from .motility import (active_forces, purse_string_edges, segment_curvatures,
 from .params import Params
 from .rng import STREAM_BIND, STREAM_POLARITY, STREAM_SWITCH, STREAM_UNBIND, normals, uniforms
 from .state import SimState
-from .substrate import (SpringWorkspace, boundary_nodes, crop_lattice, lattice_spring_forces,
-                        lattice_springs, make_lattice, spring_forces)
+from .substrate import (RowWorkspace, SpringWorkspace, boundary_nodes, crop_lattice,
+                        lattice_spring_forces_rows, lattice_springs, make_lattice, spring_forces)
 from .tissue import make_wounded_tissue
 from .tissue_cache import cached_wounded_tissue
 
@@ -163,8 +163,9 @@ class Simulation:
             setup_substrate(st, p, ip)
         self.substrate_moves = p.substrate == "elastic"
         self.ws = NodeWorkspace(st.rx.shape[0])  # node-sized scratch of the step, allocated once
-        self.sws = SpringWorkspace(st.rx.shape[0])
-        # the springs of the lattice's own layout: forces by rows (lattice_spring_forces)
+        self.sws = SpringWorkspace(st.rx.shape[0])  # the recorder's spring energy
+        self.rows = RowWorkspace(st.lattice.nx)
+        # the springs of the lattice's own layout: forces by rows (lattice_spring_forces_rows)
         la, lb = lattice_springs(st.lattice)
         self.lattice_layout = bool(np.array_equal(la, st.spring_a) and np.array_equal(lb, st.spring_b))
         self.quasistatic = None
@@ -382,8 +383,9 @@ class Simulation:
         fnx, fny = self.ws.fnx, self.ws.fny  # reused (the same values as new zeroed arrays)
         if self.substrate_moves and self.lattice_layout:
             lat = st.lattice
-            lattice_spring_forces(st.rx, st.ry, lat.nx, lat.ny, ip["k_s"], ip["a"], fnx, fny,
-                                  self.sws.g)
+            rw = self.rows
+            lattice_spring_forces_rows(st.rx, st.ry, lat.nx, lat.ny, ip["k_s"], ip["a"], fnx, fny,
+                                       rw.gE, rw.gL, rw.gR)
         else:
             fnx.fill(0.0)
             fny.fill(0.0)

@@ -22,7 +22,8 @@ from numba.core import cgutils
 from numba.extending import intrinsic
 
 __all__ = ["Lattice", "make_lattice", "crop_lattice", "lattice_springs", "linear_stiffness", "spring_forces",
-           "lattice_spring_forces", "lattice_spring_energy", "SpringWorkspace",
+           "lattice_spring_forces", "lattice_spring_forces_rows", "lattice_spring_energy",
+           "SpringWorkspace", "RowWorkspace",
            "spring_energy",
            "NodeGrid", "build_node_grid", "nearest_node", "nearest_node_lattice", "boundary_nodes"]
 
@@ -241,6 +242,96 @@ def lattice_spring_forces(rx, ry, nx, ny, k_s, a, fx, fy, g):
                 ay += gRy[p]
             fx[p] = ax
             fy[p] = ay
+
+
+class RowWorkspace:
+    """Row scratch of :func:`lattice_spring_forces_rows` for a lattice ``nx`` nodes wide: the
+    east springs of one row and the upper-left / upper-right springs of two (this row's and the
+    one below), so the scratch stays in cache whatever the lattice's size."""
+
+    def __init__(self, nx: int):
+        self.gE = np.zeros((2, nx))
+        self.gL = np.zeros((2, 2, nx))
+        self.gR = np.zeros((2, 2, nx))
+
+
+@njit(cache=True, error_model="numpy")
+def _sum_interior(fx, fy, eX, eY, lpX, lpY, lcX, lcY, rpX, rpY, rcX, rcY, shd):
+    # the nodes 1 .. nx-2 of an interior row (fx, fy: the row's): all six springs, in
+    # spring-list order (east in, east out, upper-left from below, own, upper-right from below,
+    # own), branch-free so the loop vectorises
+    for i in range(1, fx.shape[0] - 1):
+        ax = 0.0
+        ay = 0.0
+        ax -= eX[i - 1]
+        ay -= eY[i - 1]
+        ax += eX[i]
+        ay += eY[i]
+        ax -= lpX[i + 1 - shd]
+        ay -= lpY[i + 1 - shd]
+        ax += lcX[i]
+        ay += lcY[i]
+        ax -= rpX[i - shd]
+        ay -= rpY[i - shd]
+        ax += rcX[i]
+        ay += rcY[i]
+        fx[i] = ax
+        fy[i] = ay
+
+
+@njit(cache=True)
+def lattice_spring_forces_rows(rx, ry, nx, ny, k_s, a, fx, fy, gE, gL, gR):
+    """:func:`lattice_spring_forces` (bit for bit the same forces, written to ``fx, fy``) with
+    row-sized scratch (``RowWorkspace``): each row's springs are computed, then its nodes' sums,
+    before the next row, so no spring array the size of the lattice is written and read back."""
+    for j in range(ny):
+        b = j * nx
+        cur = j % 2
+        prv = 1 - cur
+        sh = j % 2
+        shd = (j - 1) % 2
+        _spring_row(rx[b:b + nx - 1], ry[b:b + nx - 1], rx[b + 1:b + nx], ry[b + 1:b + nx], k_s, a,
+                    gE[0, :nx - 1], gE[1, :nx - 1])
+        if j + 1 < ny:
+            s0 = b + 1 - sh
+            n = nx - 1 + sh
+            q0 = s0 + nx - 1 + sh
+            _spring_row(rx[s0:s0 + n], ry[s0:s0 + n], rx[q0:q0 + n], ry[q0:q0 + n], k_s, a,
+                        gL[cur, 0, 1 - sh:1 - sh + n], gL[cur, 1, 1 - sh:1 - sh + n])
+            n = nx - sh
+            q0 = b + nx + sh
+            _spring_row(rx[b:b + n], ry[b:b + n], rx[q0:q0 + n], ry[q0:q0 + n], k_s, a,
+                        gR[cur, 0, :n], gR[cur, 1, :n])
+        interior = 0 < j < ny - 1 and nx > 2
+        if interior:
+            _sum_interior(fx[b:b + nx], fy[b:b + nx], gE[0], gE[1], gL[prv, 0], gL[prv, 1],
+                          gL[cur, 0], gL[cur, 1], gR[prv, 0], gR[prv, 1], gR[cur, 0], gR[cur, 1],
+                          shd)
+        for i in range(nx):
+            if interior and 0 < i < nx - 1:
+                continue
+            ax = 0.0
+            ay = 0.0
+            if i >= 1:
+                ax -= gE[0, i - 1]
+                ay -= gE[1, i - 1]
+            if i <= nx - 2:
+                ax += gE[0, i]
+                ay += gE[1, i]
+            if j >= 1 and i <= nx - 2 + shd:
+                ax -= gL[prv, 0, i + 1 - shd]
+                ay -= gL[prv, 1, i + 1 - shd]
+            if j + 1 < ny and i >= 1 - sh:
+                ax += gL[cur, 0, i]
+                ay += gL[cur, 1, i]
+            if j >= 1 and i >= shd:
+                ax -= gR[prv, 0, i - shd]
+                ay -= gR[prv, 1, i - shd]
+            if j + 1 < ny and i <= nx - 1 - sh:
+                ax += gR[cur, 0, i]
+                ay += gR[cur, 1, i]
+            fx[b + i] = ax
+            fy[b + i] = ay
 
 
 @njit(cache=True, error_model="numpy")
