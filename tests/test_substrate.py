@@ -63,7 +63,7 @@ def test_lattice_spring_forces_are_bit_identical_to_the_spring_list(x_lo, y_hi, 
     assert np.array_equal(fy.view(np.int64), hy.view(np.int64))
     from woundheal.substrate import lattice_spring_energy, spring_energy
 
-    e = lattice_spring_energy(rx, ry, lat.nx, lat.ny, 17.3, lat.a, SpringWorkspace(x.size).g)
+    e = lattice_spring_energy(rx, ry, lat.nx, lat.ny, 17.3, lat.a, np.empty(lat.nx))
     assert e == spring_energy(rx, ry, a, b, 17.3, lat.a)
 
 

@@ -32,7 +32,7 @@ from .motility import (active_forces, purse_string_edges, segment_curvatures,
 from .params import Params
 from .rng import STREAM_BIND, STREAM_POLARITY, STREAM_SWITCH, STREAM_UNBIND, normals, uniforms
 from .state import SimState
-from .substrate import (RowWorkspace, SpringWorkspace, boundary_nodes, crop_lattice,
+from .substrate import (RowWorkspace, boundary_nodes, crop_lattice,
                         lattice_spring_forces_rows, lattice_springs, make_lattice, spring_forces)
 from .tissue import make_wounded_tissue
 from .tissue_cache import cached_wounded_tissue
@@ -163,7 +163,6 @@ class Simulation:
             setup_substrate(st, p, ip)
         self.substrate_moves = p.substrate == "elastic"
         self.ws = NodeWorkspace(st.rx.shape[0])  # node-sized scratch of the step, allocated once
-        self.sws = SpringWorkspace(st.rx.shape[0])  # the recorder's spring energy
         self.rows = RowWorkspace(st.lattice.nx)
         # the springs of the lattice's own layout: forces by rows (lattice_spring_forces_rows)
         la, lb = lattice_springs(st.lattice)

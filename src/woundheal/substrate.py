@@ -345,38 +345,35 @@ def _energy_row(x0, y0, x1, y1, k_s, a, e):
 
 
 @njit(cache=True)
-def lattice_spring_energy(rx, ry, nx, ny, k_s, a, g):
+def lattice_spring_energy(rx, ry, nx, ny, k_s, a, buf):
     """:func:`spring_energy` of the ``lattice_springs`` of a ``make_lattice`` layout, bit for
-    bit: the springs' energies by rows (vectorised) into ``g`` (``SpringWorkspace``), then summed
-    one by one in spring-list order (east springs row by row, then upper-left, then upper-right)."""
-    eE, eL, eR = g[0], g[2], g[4]
-    for j in range(ny):
-        b = j * nx
-        _energy_row(rx[b:b + nx - 1], ry[b:b + nx - 1], rx[b + 1:b + nx], ry[b + 1:b + nx], k_s, a,
-                    eE[b:b + nx - 1])
-        if j + 1 < ny:
-            sh = j % 2
-            s0 = b + 1 - sh
-            n = nx - 1 + sh
-            q0 = s0 + nx - 1 + sh
-            _energy_row(rx[s0:s0 + n], ry[s0:s0 + n], rx[q0:q0 + n], ry[q0:q0 + n], k_s, a,
-                        eL[s0:s0 + n])
-            n = nx - sh
-            q0 = b + nx + sh
-            _energy_row(rx[b:b + n], ry[b:b + n], rx[q0:q0 + n], ry[q0:q0 + n], k_s, a, eR[b:b + n])
+    bit: each row's spring energies (vectorised) into ``buf`` (at least ``nx`` long), then added
+    one by one in spring-list order (east springs row by row, then upper-left, then
+    upper-right)."""
     e = 0.0
     for j in range(ny):
         b = j * nx
+        _energy_row(rx[b:b + nx - 1], ry[b:b + nx - 1], rx[b + 1:b + nx], ry[b + 1:b + nx], k_s, a,
+                    buf[:nx - 1])
         for i in range(nx - 1):
-            e += eE[b + i]
+            e += buf[i]
     for j in range(ny - 1):
         b = j * nx
-        for i in range(1 - j % 2, nx):
-            e += eL[b + i]
+        sh = j % 2
+        s0 = b + 1 - sh
+        n = nx - 1 + sh
+        q0 = s0 + nx - 1 + sh
+        _energy_row(rx[s0:s0 + n], ry[s0:s0 + n], rx[q0:q0 + n], ry[q0:q0 + n], k_s, a, buf[:n])
+        for i in range(n):
+            e += buf[i]
     for j in range(ny - 1):
         b = j * nx
-        for i in range(0, nx - j % 2):
-            e += eR[b + i]
+        sh = j % 2
+        n = nx - sh
+        q0 = b + nx + sh
+        _energy_row(rx[b:b + n], ry[b:b + n], rx[q0:q0 + n], ry[q0:q0 + n], k_s, a, buf[:n])
+        for i in range(n):
+            e += buf[i]
     return e
 
 

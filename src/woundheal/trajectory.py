@@ -108,7 +108,7 @@ class Recorder:
             if p.integrator == "explicit" else 0.0)
         if getattr(sim, "lattice_layout", False):  # the same sum by lattice rows (bit for bit)
             lat = st.lattice
-            e_sp = lattice_spring_energy(st.rx, st.ry, lat.nx, lat.ny, ip["k_s"], ip["a"], sim.sws.g)
+            e_sp = lattice_spring_energy(st.rx, st.ry, lat.nx, lat.ny, ip["k_s"], ip["a"], sim.rows.gE[0])
         else:
             e_sp = spring_energy(st.rx, st.ry, st.spring_a, st.spring_b, ip["k_s"], ip["a"])
         s["substrate_spring_energy"].append(e_sp)
