@@ -362,17 +362,22 @@ def fire_minimize(st: SimState, ip: dict, wound=None, max_iter: int = 3000, f_to
     for it in range(max_iter):
         if it % refine_every == 0:
             n_old = st.n_vert
-            topology.refine(st, ip["L_max"], ip["L_min"], ip["L_star"])
+            # refine's boundary structure serves the T1s and the wound (traced again after a T1)
+            _, _, bs = topology.refine(st, ip["L_max"], ip["L_min"], ip["L_star"],
+                                       return_boundary=True)
             if t1:
-                topology.t1_step(st, ip["L_star"], st.mode, ip["K"], ip["A0"], ip["Gamma"], ip["gamma"],
-                                 0.0, L_new_min=ip["L_min"])
+                eu = topology.t1_step(st, ip["L_star"], st.mode, ip["K"], ip["A0"], ip["Gamma"],
+                                      ip["gamma"], 0.0, bs=bs, L_new_min=ip["L_min"])[0]
+                if eu.size:
+                    bs = None
             if st.capacity != vx.shape[0] or st.n_vert != n_old:
                 # vertex slots changed (new, merged or compacted): restart the inertia
                 vx = np.zeros(st.capacity)
                 vy = np.zeros(st.capacity)
             if wound is not None:
                 # the wound's vertices change only with the topology: traced here, once
-                bs = topology.boundary(st)
+                if bs is None:
+                    bs = topology.boundary(st)
                 wv = np.flatnonzero(bs[1][:st.n_vert] == 1)
                 _project(st, wound, wv)
         fx = np.zeros(st.capacity)
