@@ -311,7 +311,9 @@ def relax(st, ip, n_steps, dt, mu_v0=0.0, D_r=0.0, rng=None, t1=True, constrain=
         if s % refine_every == 0 or bs is None:
             # the boundary structure of the refined mesh serves the T1s and the forces (it
             # changes only with the topology; traced again after a T1)
-            _, _, bs = topology.refine(st, ip["L_max"], ip["L_min"], ip["L_star"], bs=None,
+            # (the previous step's structure describes this topology: refine reads only its
+            # flags, which the moves since cannot change)
+            _, _, bs = topology.refine(st, ip["L_max"], ip["L_min"], ip["L_star"], bs=bs,
                                        return_boundary=True)
             if t1:
                 eu = topology.t1_step(st, ip["L_star"], st.mode, ip["K"], ip["A0"], ip["Gamma"],
@@ -358,12 +360,13 @@ def fire_minimize(st: SimState, ip: dict, wound=None, max_iter: int = 3000, f_to
     vy = np.zeros(st.capacity)
     fmax = np.inf
     wv = np.zeros(0, np.int64)
+    bs = None  # the boundary structure of the current topology (flags only; positions move)
     it = 0
     for it in range(max_iter):
         if it % refine_every == 0:
             n_old = st.n_vert
             # refine's boundary structure serves the T1s and the wound (traced again after a T1)
-            _, _, bs = topology.refine(st, ip["L_max"], ip["L_min"], ip["L_star"],
+            _, _, bs = topology.refine(st, ip["L_max"], ip["L_min"], ip["L_star"], bs=bs,
                                        return_boundary=True)
             if t1:
                 eu = topology.t1_step(st, ip["L_star"], st.mode, ip["K"], ip["A0"], ip["Gamma"],
