@@ -1,18 +1,19 @@
 """Substrate margin against accuracy (issue 17), printed, never asserted.
 
-    python benchmarks/bench_margin.py [--margins 60,30,20,15,10,5] [--seeds 1,2,3] [--quick]
+    python benchmarks/bench_margin.py [--margins 30,20,15,10,5] [--seeds 1,2,3] [--set KEY=VALUE]
 
 The lattice covers the tissue's bounding box plus ``substrate_margin`` on every side (outer ring
 fixed, A07). For each margin and seed (the same tissue at every margin, from a tissue cache)
-this runs the default scene to closure and prints the substrate nodes, the wall time per step,
-and the errors against the largest margin (the reference), paired per seed then averaged:
+this runs the scene (the default, or ``--set`` overrides) to closure and prints the substrate
+nodes, the wall time per step, and the errors against the first margin listed (the reference),
+paired per seed then averaged (the table of docs/accuracy.md, "Substrate margin"):
 
 - ``err t_c``: |t_c - t_c,ref| / t_c,ref;
 - ``err <SE>``: |<SE> - <SE>_ref| / <SE>_ref, <SE> the time-mean grid strain energy to closure;
-- ``err SE(t)``: largest |SE(t) - SE_ref(t)| / max SE_ref over t <= 10 min (before the runs'
-  random realisations can part);
-- ``err T(t)``: the same for the total traction |sum of bond forces on the substrate| ...
-  reported as the summed magnitude sum_a |F_a| of the cell-on-substrate bond forces;
+- ``err SE(t)``: largest |SE(t) - SE_ref(t)| over t <= 10 min, relative to the largest SE_ref
+  there (before the runs' random realisations can part);
+- ``err T(t)``: the same for the summed magnitude sum_a |F_a| of the bond forces on the
+  substrate (the tractions' source);
 - ``max dA``: largest |A(t)/A(0) - A_ref(t)/A_ref(0)| over the common time range.
 """
 from __future__ import annotations
@@ -41,12 +42,11 @@ def one(p, seed, cache):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--margins", default="60,30,20,15,10,5")
+    ap.add_argument("--margins", default="30,20,15,10,5")
     ap.add_argument("--seeds", default="1,2,3")
     ap.add_argument("--t-early", type=float, default=10.0, help="min: window of SE(t), T(t) errors")
     ap.add_argument("--set", action="append", default=[], help="KEY=VALUE scene overrides")
     args = ap.parse_args()
-    from woundheal import Params
     from woundheal.params import load_params
 
     margins = [float(m) for m in args.margins.split(",")]
