@@ -81,7 +81,7 @@ CONFIGS = {
     "wrong-type-list": (b"R: 10\nE_s: [1, 2]\n", ["cfg.yaml line 2", "'E_s'", "[1, 2]"]),
     "null-value": (b"k_p:\n", ["cfg.yaml line 1", "'k_p'", "None"]),
     "bad-choice": (b"shape: square\n", ["cfg.yaml line 1", "'shape' must be one of", "square"]),
-    "float-for-int": (b"N: 12.5\n", ["cfg.yaml line 1", "'N' must be an integer", "[3, 5000]"]),
+    "float-for-int": (b"N: 12.5\n", ["cfg.yaml line 1", "'N' must be an integer", "[3, 10000]"]),
     "duplicate-key": (b"k_p: 4\nR: 10\nk_p: 5\n", ["cfg.yaml line 3", "'k_p' given twice", "line 1"]),
     "not-utf8": (b"\xff\xfe\x00k_p: 4", ["cfg.yaml", "not a text file"]),
     "cross-field": (b"L_min: 5\n", ["cfg.yaml", "L_min=5.0 must be at most L_max/2"]),
@@ -118,7 +118,7 @@ SETS = {
     "not-a-number": (["--set", "E_s=soft"], ["--set E_s=soft", "'E_s' must be a number", "kPa"]),
     "not-a-bool": (["--set", "t1=maybe"], ["--set t1=maybe", "'t1' must be true or false"]),
     "bad-choice": (["--set", "substrate=soft"], ["'substrate' must be one of elastic, quasistatic, rigid"]),
-    "float-for-int": (["--set", "N=2.5"], ["--set N=2.5", "'N' must be an integer in [3, 5000]"]),
+    "float-for-int": (["--set", "N=2.5"], ["--set N=2.5", "'N' must be an integer in [3, 10000]"]),
     "nan": (["--set", "k_p=nan"], ["--set k_p=nan", "must be finite"]),
     "inf": (["--set", "dt=inf"], ["--set dt=inf", "must be finite"]),
     "cross-field": (["--set", "L_min=5"], ["L_min=5.0 must be at most L_max/2"]),
@@ -183,6 +183,31 @@ def test_a_good_run_still_runs(tmp_path, monkeypatch, capsys):
     cap = capsys.readouterr()
     assert cap.err == "" and len(cap.out.strip().splitlines()) == 1 and str(out) in cap.out
     assert [p.name for p in out.parent.iterdir()] == ["run.nc"]
+
+
+def test_run_reuses_the_tissue_cache(tmp_path, monkeypatch, capsys):
+    """`woundheal run` builds the initial tissue once per (seed, tissue parameters) into its
+    cache and reads it back afterwards, bit-identically; --no-tissue-cache builds."""
+    import xarray as xr
+
+    monkeypatch.setattr(woundheal.simulation, "simulate", _REAL_SIMULATE)  # undo no_compute
+    monkeypatch.setenv("WOUNDHEAL_CACHE", str(tmp_path / "cache"))
+    args = ["run", "--set", "N=20", "--set", "R=6", "--set", "t_max=0.5", "--set", "relax_time=0",
+            "--quiet"]
+    runs = {}
+    for name, extra in (("cold", []), ("warm", []), ("none", ["--no-tissue-cache"]),
+                        ("dir", ["--tissue-cache", str(tmp_path / "own")])):
+        out = tmp_path / f"{name}.nc"
+        assert main(args + extra + ["--out", str(out)]) == 0
+        with xr.open_dataset(out) as ds:
+            runs[name] = ds.load()
+    capsys.readouterr()
+    assert len(list((tmp_path / "cache" / "tissues").glob("*.npz"))) == 1
+    assert len(list((tmp_path / "own").glob("*.npz"))) == 1
+    assert [int(runs[k].attrs["tissue_from_cache"]) for k in ("cold", "warm", "none", "dir")] == [0, 1, 0, 0]
+    for k in ("warm", "none", "dir"):
+        for v in runs["cold"].data_vars:
+            np.testing.assert_array_equal(runs["cold"][v].values, runs[k][v].values, err_msg=v)
 
 
 def test_output_problem_accepts_new_folders_and_leaves_nothing(tmp_path):

@@ -16,9 +16,14 @@ import math
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
+from llvmlite import ir
+from numba import njit, types
+from numba.core import cgutils
+from numba.extending import intrinsic
 
-__all__ = ["Lattice", "make_lattice", "lattice_springs", "linear_stiffness", "spring_forces",
+__all__ = ["Lattice", "make_lattice", "crop_lattice", "lattice_springs", "linear_stiffness", "spring_forces",
+           "lattice_spring_forces", "lattice_spring_forces_rows", "lattice_spring_energy",
+           "SpringWorkspace", "RowWorkspace",
            "spring_energy",
            "NodeGrid", "build_node_grid", "nearest_node", "nearest_node_lattice", "boundary_nodes"]
 
@@ -53,6 +58,22 @@ def make_lattice(x_lo: float, x_hi: float, y_lo: float, y_hi: float, a: float) -
     x_min = 0.5 * (x_lo + x_hi) - 0.5 * (nx - 0.5) * a
     y_min = 0.5 * (y_lo + y_hi) - 0.5 * (ny - 1) * dy
     return Lattice(x_min, y_min, a, nx, ny)
+
+
+def crop_lattice(lat: Lattice, x_lo: float, x_hi: float, y_lo: float, y_hi: float) -> Lattice:
+    """The part of ``lat`` that covers the box [x_lo, x_hi] x [y_lo, y_hi] with one spare column
+    and row on every side (as ``make_lattice`` leaves): the same nodes, so a smaller lattice keeps
+    the registration of the larger one on the tissue. Rows are cropped in pairs, which keeps the
+    odd rows' half-spacing shift on the same rows. Never larger than ``lat``."""
+    dy = lat.a * math.sqrt(3.0) / 2.0
+    i0 = max(0, int(math.floor((x_lo - lat.x_min) / lat.a)) - 1)
+    i1 = min(lat.nx - 1, int(math.ceil((x_hi - lat.x_min) / lat.a)) + 1)
+    j0 = max(0, int(math.floor((y_lo - lat.y_min) / dy)) - 1)
+    j0 -= j0 % 2
+    j1 = min(lat.ny - 1, int(math.ceil((y_hi - lat.y_min) / dy)) + 1)
+    if i0 == 0 and j0 == 0 and i1 == lat.nx - 1 and j1 == lat.ny - 1:
+        return lat
+    return Lattice(lat.x_min + i0 * lat.a, lat.y_min + j0 * dy, lat.a, i1 - i0 + 1, j1 - j0 + 1)
 
 
 def lattice_springs(lat: Lattice) -> tuple[np.ndarray, np.ndarray]:
@@ -124,6 +145,236 @@ def spring_forces(rx, ry, sa, sb, k_s, a, fx, fy):
         fy[p] += c * dy
         fx[q] -= c * dx
         fy[q] -= c * dy
+
+
+@intrinsic
+def _fma(typingctx, a, b, c):
+    """a * b + c rounded once (LLVM's fma), for kernels that must reproduce a contraction the
+    compiler made in a fastmath kernel without giving the compiler that freedom elsewhere."""
+    sig = types.float64(types.float64, types.float64, types.float64)
+
+    def codegen(context, builder, signature, args):
+        d = ir.DoubleType()
+        fn = cgutils.get_or_insert_function(builder.module, ir.FunctionType(d, [d, d, d]),
+                                            "llvm.fma.f64")
+        return builder.call(fn, args)
+
+    return sig, codegen
+
+
+class SpringWorkspace:
+    """Per-spring scratch of :func:`lattice_spring_forces` (one array per spring family and
+    component, indexed by the spring's first node), allocated once per lattice."""
+
+    def __init__(self, n_nodes: int):
+        self.g = np.zeros((6, n_nodes))
+
+
+@njit(cache=True, error_model="numpy")
+def _spring_row(x0, y0, x1, y1, k_s, a, gx, gy):
+    # spring_forces' arithmetic as compiled with fastmath: l^2 = fma(dy, dy, dx dx), no other
+    # contraction (its c * dx has two uses); contiguous rows and no ZeroDivisionError branch
+    # (error_model numpy: a zero-length spring gives inf, where spring_forces raises), so this
+    # loop vectorises
+    for k in range(gx.shape[0]):
+        dx = x1[k] - x0[k]
+        dy = y1[k] - y0[k]
+        l = math.sqrt(_fma(dy, dy, dx * dx))
+        c = k_s * (l - a) / l
+        gx[k] = c * dx
+        gy[k] = c * dy
+
+
+@njit(cache=True)
+def lattice_spring_forces(rx, ry, nx, ny, k_s, a, fx, fy, g):
+    """Spring forces (nN) on every node of the triangular lattice ``make_lattice`` lays out,
+    with the springs ``lattice_springs`` lists, written to ``fx, fy`` (not added): bit for bit
+    :func:`spring_forces` into zeroed arrays (each node sums its six springs in the order of
+    the spring list), without the scatter. ``g``: (6, n_nodes) scratch (``SpringWorkspace``)."""
+    gEx, gEy, gLx, gLy, gRx, gRy = g[0], g[1], g[2], g[3], g[4], g[5]
+    # each spring once, stored at its first node: east (p, p+1), upper-left, upper-right
+    for j in range(ny):
+        b = j * nx
+        _spring_row(rx[b:b + nx - 1], ry[b:b + nx - 1], rx[b + 1:b + nx], ry[b + 1:b + nx], k_s, a,
+                    gEx[b:b + nx - 1], gEy[b:b + nx - 1])
+        if j + 1 < ny:
+            sh = j % 2
+            # upper-left of (i, j) is (i - 1 + sh, j + 1), for i >= 1 - sh
+            s0 = b + 1 - sh
+            n = nx - 1 + sh
+            q0 = s0 + nx - 1 + sh
+            _spring_row(rx[s0:s0 + n], ry[s0:s0 + n], rx[q0:q0 + n], ry[q0:q0 + n], k_s, a,
+                        gLx[s0:s0 + n], gLy[s0:s0 + n])
+            # upper-right of (i, j) is (i + sh, j + 1), for i <= nx - 1 - sh
+            n = nx - sh
+            q0 = b + nx + sh
+            _spring_row(rx[b:b + n], ry[b:b + n], rx[q0:q0 + n], ry[q0:q0 + n], k_s, a,
+                        gRx[b:b + n], gRy[b:b + n])
+    # each node sums its springs in spring-list order: east (as second node, then first), then
+    # upper-left (from the row below, then its own), then upper-right likewise
+    for j in range(ny):
+        base = j * nx
+        shd = (j - 1) % 2  # parity of the row below
+        sh = j % 2
+        for i in range(nx):
+            p = base + i
+            ax = 0.0
+            ay = 0.0
+            if i >= 1:
+                ax -= gEx[p - 1]
+                ay -= gEy[p - 1]
+            if i <= nx - 2:
+                ax += gEx[p]
+                ay += gEy[p]
+            if j >= 1 and i <= nx - 2 + shd:
+                q = p - nx + 1 - shd
+                ax -= gLx[q]
+                ay -= gLy[q]
+            if j + 1 < ny and i >= 1 - sh:
+                ax += gLx[p]
+                ay += gLy[p]
+            if j >= 1 and i >= shd:
+                q = p - nx - shd
+                ax -= gRx[q]
+                ay -= gRy[q]
+            if j + 1 < ny and i <= nx - 1 - sh:
+                ax += gRx[p]
+                ay += gRy[p]
+            fx[p] = ax
+            fy[p] = ay
+
+
+class RowWorkspace:
+    """Row scratch of :func:`lattice_spring_forces_rows` for a lattice ``nx`` nodes wide: the
+    east springs of one row and the upper-left / upper-right springs of two (this row's and the
+    one below), so the scratch stays in cache whatever the lattice's size."""
+
+    def __init__(self, nx: int):
+        self.gE = np.zeros((2, nx))
+        self.gL = np.zeros((2, 2, nx))
+        self.gR = np.zeros((2, 2, nx))
+
+
+@njit(cache=True, error_model="numpy")
+def _sum_interior(fx, fy, eX, eY, lpX, lpY, lcX, lcY, rpX, rpY, rcX, rcY, shd):
+    # the nodes 1 .. nx-2 of an interior row (fx, fy: the row's): all six springs, in
+    # spring-list order (east in, east out, upper-left from below, own, upper-right from below,
+    # own), branch-free so the loop vectorises
+    for i in range(1, fx.shape[0] - 1):
+        ax = 0.0
+        ay = 0.0
+        ax -= eX[i - 1]
+        ay -= eY[i - 1]
+        ax += eX[i]
+        ay += eY[i]
+        ax -= lpX[i + 1 - shd]
+        ay -= lpY[i + 1 - shd]
+        ax += lcX[i]
+        ay += lcY[i]
+        ax -= rpX[i - shd]
+        ay -= rpY[i - shd]
+        ax += rcX[i]
+        ay += rcY[i]
+        fx[i] = ax
+        fy[i] = ay
+
+
+@njit(cache=True)
+def lattice_spring_forces_rows(rx, ry, nx, ny, k_s, a, fx, fy, gE, gL, gR):
+    """:func:`lattice_spring_forces` (bit for bit the same forces, written to ``fx, fy``) with
+    row-sized scratch (``RowWorkspace``): each row's springs are computed, then its nodes' sums,
+    before the next row, so no spring array the size of the lattice is written and read back."""
+    for j in range(ny):
+        b = j * nx
+        cur = j % 2
+        prv = 1 - cur
+        sh = j % 2
+        shd = (j - 1) % 2
+        _spring_row(rx[b:b + nx - 1], ry[b:b + nx - 1], rx[b + 1:b + nx], ry[b + 1:b + nx], k_s, a,
+                    gE[0, :nx - 1], gE[1, :nx - 1])
+        if j + 1 < ny:
+            s0 = b + 1 - sh
+            n = nx - 1 + sh
+            q0 = s0 + nx - 1 + sh
+            _spring_row(rx[s0:s0 + n], ry[s0:s0 + n], rx[q0:q0 + n], ry[q0:q0 + n], k_s, a,
+                        gL[cur, 0, 1 - sh:1 - sh + n], gL[cur, 1, 1 - sh:1 - sh + n])
+            n = nx - sh
+            q0 = b + nx + sh
+            _spring_row(rx[b:b + n], ry[b:b + n], rx[q0:q0 + n], ry[q0:q0 + n], k_s, a,
+                        gR[cur, 0, :n], gR[cur, 1, :n])
+        interior = 0 < j < ny - 1 and nx > 2
+        if interior:
+            _sum_interior(fx[b:b + nx], fy[b:b + nx], gE[0], gE[1], gL[prv, 0], gL[prv, 1],
+                          gL[cur, 0], gL[cur, 1], gR[prv, 0], gR[prv, 1], gR[cur, 0], gR[cur, 1],
+                          shd)
+        for i in range(nx):
+            if interior and 0 < i < nx - 1:
+                continue
+            ax = 0.0
+            ay = 0.0
+            if i >= 1:
+                ax -= gE[0, i - 1]
+                ay -= gE[1, i - 1]
+            if i <= nx - 2:
+                ax += gE[0, i]
+                ay += gE[1, i]
+            if j >= 1 and i <= nx - 2 + shd:
+                ax -= gL[prv, 0, i + 1 - shd]
+                ay -= gL[prv, 1, i + 1 - shd]
+            if j + 1 < ny and i >= 1 - sh:
+                ax += gL[cur, 0, i]
+                ay += gL[cur, 1, i]
+            if j >= 1 and i >= shd:
+                ax -= gR[prv, 0, i - shd]
+                ay -= gR[prv, 1, i - shd]
+            if j + 1 < ny and i <= nx - 1 - sh:
+                ax += gR[cur, 0, i]
+                ay += gR[cur, 1, i]
+            fx[b + i] = ax
+            fy[b + i] = ay
+
+
+@njit(cache=True, error_model="numpy")
+def _energy_row(x0, y0, x1, y1, k_s, a, e):
+    # spring_energy's arithmetic (no fastmath there: no contraction) per spring, vectorised
+    for k in range(e.shape[0]):
+        dx = x1[k] - x0[k]
+        dy = y1[k] - y0[k]
+        d = math.sqrt(dx * dx + dy * dy) - a
+        e[k] = 0.5 * k_s * d * d
+
+
+@njit(cache=True)
+def lattice_spring_energy(rx, ry, nx, ny, k_s, a, buf):
+    """:func:`spring_energy` of the ``lattice_springs`` of a ``make_lattice`` layout, bit for
+    bit: each row's spring energies (vectorised) into ``buf`` (at least ``nx`` long), then added
+    one by one in spring-list order (east springs row by row, then upper-left, then
+    upper-right)."""
+    e = 0.0
+    for j in range(ny):
+        b = j * nx
+        _energy_row(rx[b:b + nx - 1], ry[b:b + nx - 1], rx[b + 1:b + nx], ry[b + 1:b + nx], k_s, a,
+                    buf[:nx - 1])
+        for i in range(nx - 1):
+            e += buf[i]
+    for j in range(ny - 1):
+        b = j * nx
+        sh = j % 2
+        s0 = b + 1 - sh
+        n = nx - 1 + sh
+        q0 = s0 + nx - 1 + sh
+        _energy_row(rx[s0:s0 + n], ry[s0:s0 + n], rx[q0:q0 + n], ry[q0:q0 + n], k_s, a, buf[:n])
+        for i in range(n):
+            e += buf[i]
+    for j in range(ny - 1):
+        b = j * nx
+        sh = j % 2
+        n = nx - sh
+        q0 = b + nx + sh
+        _energy_row(rx[b:b + n], ry[b:b + n], rx[q0:q0 + n], ry[q0:q0 + n], k_s, a, buf[:n])
+        for i in range(n):
+            e += buf[i]
+    return e
 
 
 @njit(cache=True)

@@ -14,11 +14,11 @@ Lengths in um; the wound is centred at the origin.
 """
 from __future__ import annotations
 
+import contextlib
 import math
 
 import numpy as np
 from numba import njit
-from scipy.spatial import Voronoi
 
 from .energy import cell_energy, cell_forces
 from .geometry import cell_geometry
@@ -80,6 +80,8 @@ def voronoi_tissue(n_cells: int, A0: float, n_lloyd: int, rng: np.random.Generat
     """A Voronoi patch of ``n_cells`` cells in a disk of area n_cells A0 (um), Lloyd-relaxed.
 
     Returns vertex coordinates and CCW loops (lists of vertex indices)."""
+    from scipy.spatial import Voronoi  # 0.3 s of import: only a build needs it, not a cached run
+
     R_d = math.sqrt(n_cells * A0 / math.pi)
     r = R_d * np.sqrt(rng.random(n_cells))
     ph = 2 * np.pi * rng.random(n_cells)
@@ -88,11 +90,11 @@ def voronoi_tissue(n_cells: int, A0: float, n_lloyd: int, rng: np.random.Generat
         vor = Voronoi(np.vstack([pts, _mirror(pts, R_d)]))
         if it == n_lloyd:
             break
+        flat, starts = _regions(vor, n_cells)
         new = np.empty_like(pts)
-        for i in range(n_cells):
-            reg = vor.regions[vor.point_region[i]]
-            poly = vor.vertices[reg]
-            new[i] = _poly_centroid(poly)
+        small = _poly_centroids(vor.vertices, flat, starts, new)
+        for i in np.flatnonzero(small):  # degenerate (the vertices' mean) or > PW_BLOCK vertices
+            new[i] = _poly_centroid(vor.vertices[vor.regions[vor.point_region[i]]])
         rr = np.hypot(new[:, 0], new[:, 1])
         scale = np.minimum(1.0, 0.999 * R_d / np.maximum(rr, 1e-12))
         pts = new * scale[:, None]
@@ -109,11 +111,119 @@ def voronoi_tissue(n_cells: int, A0: float, n_lloyd: int, rng: np.random.Generat
         inv[v] = k
     xy = vor.vertices[inv]
     x, y = xy[:, 0].copy(), xy[:, 1].copy()
-    for loop in loops:
-        px, py = x[loop], y[loop]
-        if np.sum(px * np.roll(py, -1) - np.roll(px, -1) * py) < 0:
+    lflat = np.fromiter((v for loop in loops for v in loop), np.int64)
+    lstarts = np.cumsum([0] + [len(loop) for loop in loops]).astype(np.int64)
+    a2 = _loop_cross_sums(x, y, lflat, lstarts)
+    for loop, s in zip(loops, a2):
+        if s != s:  # a loop too long for _np_sum
+            px, py = x[loop], y[loop]
+            s = np.sum(px * np.roll(py, -1) - np.roll(px, -1) * py)
+        if s < 0:
             loop.reverse()
     return x, y, loops
+
+
+def _regions(vor, n_cells):
+    """The Voronoi regions of the first ``n_cells`` points, flattened: (vertex indices, offsets)."""
+    regs = [vor.regions[k] for k in vor.point_region[:n_cells]]
+    starts = np.cumsum([0] + [len(r) for r in regs]).astype(np.int64)
+    flat = np.fromiter((v for r in regs for v in r), np.int64, count=int(starts[-1]))
+    return flat, starts
+
+
+PW_BLOCK = 128  # numpy's pairwise-sum block: _np_sum reproduces sums of up to this many terms
+
+
+@njit(cache=True)
+def _np_sum(a, lo, n):
+    """numpy's sum of a[lo:lo + n], n <= PW_BLOCK, bit for bit: 0 + its pairwise summation
+    (8 accumulators; numpy/_core/src/umath/loops_utils.h.src). Not recursive: longer loops are
+    left to numpy by the callers (a cached recursive numba function crashes when loaded)."""
+    if n < 8:
+        res = 0.0
+        for i in range(n):
+            res += a[lo + i]
+        return res
+    r0, r1, r2, r3 = a[lo], a[lo + 1], a[lo + 2], a[lo + 3]
+    r4, r5, r6, r7 = a[lo + 4], a[lo + 5], a[lo + 6], a[lo + 7]
+    i = 8
+    while i < n - (n % 8):
+        r0 += a[lo + i]
+        r1 += a[lo + i + 1]
+        r2 += a[lo + i + 2]
+        r3 += a[lo + i + 3]
+        r4 += a[lo + i + 4]
+        r5 += a[lo + i + 5]
+        r6 += a[lo + i + 6]
+        r7 += a[lo + i + 7]
+        i += 8
+    res = ((r0 + r1) + (r2 + r3)) + ((r4 + r5) + (r6 + r7))
+    while i < n:
+        res += a[lo + i]
+        i += 1
+    return res
+
+
+@njit(cache=True)
+def _cross_terms(px, py, idx, s, n, cr):
+    # cr = x * roll(y, -1) - roll(x, -1) * y of the loop idx[s:s + n], elementwise as numpy
+    for k in range(n):
+        u = idx[s + k]
+        w = idx[s + (k + 1) % n]
+        cr[k] = px[u] * py[w] - px[w] * py[u]
+
+
+@njit(cache=True)
+def _poly_centroids(verts, flat, starts, out):
+    """``_poly_centroid`` of every region (vertex rows ``flat[starts[i]:starts[i + 1]]`` of
+    ``verts``) into ``out``, bit for bit; returns the mask of the regions left for the caller:
+    |area| < 1e-12 (the vertices' mean) or more than PW_BLOCK vertices."""
+    nc = starts.shape[0] - 1
+    small = np.zeros(nc, np.bool_)
+    px = verts[:, 0].copy()
+    py = verts[:, 1].copy()
+    cr = np.empty(PW_BLOCK)
+    tx = np.empty(PW_BLOCK)
+    for i in range(nc):
+        s = starts[i]
+        n = starts[i + 1] - s
+        if n > PW_BLOCK:
+            small[i] = True
+            continue
+        _cross_terms(px, py, flat, s, n, cr)
+        a = _np_sum(cr, 0, n) / 2
+        if abs(a) < 1e-12:
+            small[i] = True
+            continue
+        for k in range(n):
+            u = flat[s + k]
+            w = flat[s + (k + 1) % n]
+            tx[k] = (px[u] + px[w]) * cr[k]
+        out[i, 0] = _np_sum(tx, 0, n) / (6 * a)
+        for k in range(n):
+            u = flat[s + k]
+            w = flat[s + (k + 1) % n]
+            tx[k] = (py[u] + py[w]) * cr[k]
+        out[i, 1] = _np_sum(tx, 0, n) / (6 * a)
+    return small
+
+
+@njit(cache=True)
+def _loop_cross_sums(x, y, flat, starts):
+    """np.sum(px * roll(py, -1) - roll(px, -1) * py) of every loop, bit for bit (NaN for a
+    loop of more than PW_BLOCK vertices: the caller sums it with numpy)."""
+    nc = starts.shape[0] - 1
+    out = np.empty(nc)
+    cr = np.empty(PW_BLOCK)
+    for i in range(nc):
+        s = starts[i]
+        n = starts[i + 1] - s
+        if n > PW_BLOCK:
+            out[i] = np.nan
+            continue
+        _cross_terms(x, y, flat, s, n, cr)
+        out[i] = _np_sum(cr, 0, n)
+    return out
 
 
 def _poly_centroid(poly):
@@ -126,15 +236,60 @@ def _poly_centroid(poly):
                      ((y + np.roll(y, -1)) * cr).sum() / (6 * a)])
 
 
+# ----------------------------------------------------------------------------- BLAS threads
+def _openblas_threads_api():
+    """(get, set) of the OpenBLAS that numpy's wheel bundles (numpy.libs), or None (another
+    BLAS, or none found). The same calls threadpoolctl makes, without the dependency."""
+    import ctypes
+    import glob
+    import os
+
+    d = os.path.join(os.path.dirname(np.__file__), os.pardir, "numpy.libs")
+    for path in sorted(glob.glob(os.path.join(d, "*openblas*"))):
+        try:
+            lib = ctypes.CDLL(path)
+        except OSError:
+            continue
+        for sfx in ("scipy_openblas_%s_num_threads64_", "scipy_openblas_%s_num_threads",
+                    "openblas_%s_num_threads64_", "openblas_%s_num_threads"):
+            if hasattr(lib, sfx % "get") and hasattr(lib, sfx % "set"):
+                get, set_ = getattr(lib, sfx % "get"), getattr(lib, sfx % "set")
+                get.restype = ctypes.c_int
+                set_.argtypes = [ctypes.c_int]
+                return get, set_
+    return None
+
+
+@contextlib.contextmanager
+def one_blas_thread():
+    """numpy's OpenBLAS on one thread inside the block (restored after). FIRE's dot products
+    over more than about 10,000 vertices (N >~ 2,000 cells) otherwise split over threads, whose
+    partial sums make the tissue depend on the machine's core count, and whose spinning halves
+    the build's speed on a shared 2-core machine (3,000 cells: 44.5 -> 22.7 s). Below that size
+    OpenBLAS runs one thread anyway, so smaller tissues are unchanged bit for bit."""
+    api = _openblas_threads_api()
+    if api is None:
+        yield
+        return
+    get, set_ = api
+    n = get()
+    set_(1)
+    try:
+        yield
+    finally:
+        set_(n)
+
+
 # ----------------------------------------------------------------------------- relaxation
-def _forces_free(st, ip, mu_v0, polar):
+def _forces_free(st, ip, mu_v0, polar, bs=None):
     fx = np.zeros(st.capacity)
     fy = np.zeros(st.capacity)
     cell_forces(st.cells, st.cell_n, st.x, st.y, ip["K"], ip["A0"], ip["Gamma"], ip["gamma"], fx, fy)
     if mu_v0 != 0.0 and polar:
         from .motility import active_forces
 
-        bs = topology.boundary(st)
+        if bs is None:
+            bs = topology.boundary(st)
         _, _, cx, cy = cell_geometry(st.cells, st.cell_n, st.x, st.y)
         empty = np.zeros(0, np.int64)
         active_forces(st.cells, st.cell_n, st.vc, st.vcn, bs[1], st.mode, st.theta, st.bound,
@@ -151,13 +306,21 @@ def relax(st, ip, n_steps, dt, mu_v0=0.0, D_r=0.0, rng=None, t1=True, constrain=
     """
     fmax = np.inf
     mu = ip["mu"]
+    bs = None
     for s in range(n_steps):
-        if s % refine_every == 0:
-            topology.refine(st, ip["L_max"], ip["L_min"], ip["L_star"])
+        if s % refine_every == 0 or bs is None:
+            # the boundary structure of the refined mesh serves the T1s and the forces (it
+            # changes only with the topology; traced again after a T1)
+            # (the previous step's structure describes this topology: refine reads only its
+            # flags, which the moves since cannot change)
+            _, _, bs = topology.refine(st, ip["L_max"], ip["L_min"], ip["L_star"], bs=bs,
+                                       return_boundary=True)
             if t1:
-                topology.t1_step(st, ip["L_star"], st.mode, ip["K"], ip["A0"], ip["Gamma"],
-                                 ip["gamma"], 0.0, L_new_min=ip["L_min"])
-        fx, fy = _forces_free(st, ip, mu_v0, True)
+                eu = topology.t1_step(st, ip["L_star"], st.mode, ip["K"], ip["A0"], ip["Gamma"],
+                                      ip["gamma"], 0.0, bs=bs, L_new_min=ip["L_min"])[0]
+                if eu.size:
+                    bs = topology.boundary(st)
+        fx, fy = _forces_free(st, ip, mu_v0, True, bs)
         n = st.n_vert
         alive = st.alive[:n]
         # cap the per-step move: the Voronoi start has very short edges with large forces
@@ -208,22 +371,29 @@ def fire_minimize(st: SimState, ip: dict, wound=None, max_iter: int = 3000, f_to
     vy = np.zeros(st.capacity)
     fmax = np.inf
     wv = np.zeros(0, np.int64)
+    bs = None  # the boundary structure of the current topology (flags only; positions move)
     it = 0
     for it in range(max_iter):
         if it % refine_every == 0:
             n_old = st.n_vert
-            topology.refine(st, ip["L_max"], ip["L_min"], ip["L_star"])
+            # refine's boundary structure serves the T1s and the wound (traced again after a T1)
+            _, _, bs = topology.refine(st, ip["L_max"], ip["L_min"], ip["L_star"], bs=bs,
+                                       return_boundary=True)
             if t1:
-                topology.t1_step(st, ip["L_star"], st.mode, ip["K"], ip["A0"], ip["Gamma"], ip["gamma"],
-                                 0.0, L_new_min=ip["L_min"])
+                eu = topology.t1_step(st, ip["L_star"], st.mode, ip["K"], ip["A0"], ip["Gamma"],
+                                      ip["gamma"], 0.0, bs=bs, L_new_min=ip["L_min"])[0]
+                if eu.size:
+                    bs = None
             if st.capacity != vx.shape[0] or st.n_vert != n_old:
                 # vertex slots changed (new, merged or compacted): restart the inertia
                 vx = np.zeros(st.capacity)
                 vy = np.zeros(st.capacity)
             if wound is not None:
-                _project(st, wound)
-                bs = topology.boundary(st)
+                # the wound's vertices change only with the topology: traced here, once
+                if bs is None:
+                    bs = topology.boundary(st)
                 wv = np.flatnonzero(bs[1][:st.n_vert] == 1)
+                _project(st, wound, wv)
         fx = np.zeros(st.capacity)
         fy = np.zeros(st.capacity)
         cell_forces(st.cells, st.cell_n, st.x, st.y, ip["K"], ip["A0"], ip["Gamma"], ip["gamma"], fx, fy)
@@ -269,7 +439,7 @@ def fire_minimize(st: SimState, ip: dict, wound=None, max_iter: int = 3000, f_to
         st.x[:n] += dx * sc
         st.y[:n] += dy * sc
         if wv.size:
-            _project(st, wound)
+            _project(st, wound, wv)
     return fmax, it
 
 
@@ -279,10 +449,12 @@ def _mesh_cell_simple(st, i) -> bool:
     return bool(cell_is_simple(st.cells, st.cell_n, st.x, st.y, i))
 
 
-def _project(st, wound):
+def _project(st, wound, wv=None):
+    """Move the wound's vertices (``wv``, traced when None) radially onto the target curve."""
     shape, R, AR, eps = wound
-    bs = topology.boundary(st)
-    wv = np.flatnonzero(bs[1][:st.n_vert] == 1)
+    if wv is None:
+        bs = topology.boundary(st)
+        wv = np.flatnonzero(bs[1][:st.n_vert] == 1)
     phi = np.arctan2(st.y[wv], st.x[wv])
     r = wound_radius_at(phi, shape, R, AR, eps)
     st.x[wv] = r * np.cos(phi)
@@ -318,7 +490,8 @@ def make_wounded_tissue(params, rng: np.random.Generator, ip=None) -> tuple[SimS
     errors = []
     for attempt in range(1, TISSUE_ATTEMPTS + 1):
         try:
-            st, diag = _wounded_tissue_once(params, rng, ip)
+            with one_blas_thread():
+                st, diag = _wounded_tissue_once(params, rng, ip)
         except TissueError as e:
             errors.append(str(e))
             continue
