@@ -27,13 +27,13 @@ CASES = {
     "quasistatic": dict(M30, substrate="quasistatic", t_max=1.2),
 }
 
-PINS = {  # recorded on main at 38c1d4d
-    "default_to_closure": "cc73dbc4700a0f8f534e1b31924ef7459f7dfe9f0545db8d5b0814dd524f39fa",  # 1688 steps, 21 T1s, 0 removals
-    "explicit": "a373ecf650293bd14e4522237d58051da925cf0aad60ba180e03f76e50e87c33",  # 5 steps, 0 T1s, 0 removals
-    "purse_string_kp1000": "e2a6540ae47c41b5bb00b28f00660911715594971a0a40c3da9f1996c40101f5",  # 100 steps, 0 T1s, 0 removals
-    "quasistatic": "1dc39a35a287598ac269a01b02e2f58b5f660424b9b220b1b6b0a45af0778610",  # 20 steps, 0 T1s, 0 removals
-    "rigid": "799bc6f1c693a70775163ea3920bf11cef352bebf9b0c194f0570d15f287a234",  # 100 steps, 0 T1s, 0 removals
-    "t1_small_tissue": "8a2a7b07c8948abb206f85ed35a593b4c8cc7304905e224fb8ce702c1c3077b2",  # 334 steps, 5 T1s, 0 removals
+PINS = {  # recorded on main at 7e877fa (the tissue build's sums in index order)
+    "default_to_closure": "50bb401e166332631b0a56b0dc68aa794642f2dfc3f9d97fe634051721328fbc",  # 1612 steps, 20 T1s, 0 removals
+    "explicit": "e37239995ef758f03725573faceccd8f03c7618a01b7f171ffbc346672f3c26e",  # 5 steps, 0 T1s, 0 removals
+    "purse_string_kp1000": "3745c5eec1fca3e992631bdf50df1a90f952f1e5b837c09c2db5017853cdc308",  # 100 steps, 0 T1s, 0 removals
+    "quasistatic": "e67fcba704a9cc2062838bb7ece8c93cd66e948a4d576728db42655953694110",  # 20 steps, 0 T1s, 0 removals
+    "rigid": "3682f3405b136c98a2255ed618eaac11387f70bd631da40453a0cf24919910b7",  # 100 steps, 0 T1s, 0 removals
+    "t1_small_tissue": "7e36c5a20bb9c42b3fd10475e8d752ace2ddb50a09e166038458e06892aa2315",  # 334 steps, 5 T1s, 0 removals
 }
 
 
