@@ -1,0 +1,47 @@
+"""The default runs, pinned bit for bit: the sha256 of every array of the trajectory (name,
+dtype, shape and bytes) and of its deterministic attributes (all but the wall times and the
+package version). A refactoring that moves code must leave these unchanged; a change that is
+meant to change the numbers updates them, saying why, in the same commit.
+
+The pins are of this machine's floating point (numba, x86-64); the arrays, not the netCDF bytes,
+are hashed, since a written file's header carries its history.
+"""
+import hashlib
+
+import numpy as np
+import pytest
+
+import woundheal
+from woundheal import Params
+
+# attributes that vary from run to run or from install to install
+UNPINNED_ATTRS = {"wall_time_s", "tissue_time_s", "woundheal_version"}
+
+
+def trajectory_sha256(ds) -> str:
+    h = hashlib.sha256()
+    for name in sorted(ds.variables):
+        v = np.ascontiguousarray(ds[name].values)
+        h.update(f"{name}|{v.dtype.str}|{v.shape}|".encode())
+        h.update(v.tobytes())
+    for k in sorted(set(ds.attrs) - UNPINNED_ATTRS):
+        h.update(f"{k}={ds.attrs[k]!r};".encode())
+    return h.hexdigest()
+
+
+# Params(t_max=3.0, output_substrate=True), seed 7: 3 simulated minutes, substrate recorded
+SHORT = "a5f738effecb9b420cf72a6b1881491b4e494ac57452ecb361d927e84fd1ecf3"
+# Params(), seed 0: the default wound to closure (1,897 steps, about 30 s)
+DEFAULT = "c06f44f6b396fe13fef1d87ad9186e9ffbcbec4c95b4395eaf48ff93a2d2d7bb"
+
+
+def test_short_run_is_bit_identical():
+    ds = woundheal.simulate(Params(t_max=3.0, output_substrate=True), seed=7)
+    assert trajectory_sha256(ds) == SHORT
+
+
+@pytest.mark.slow
+def test_default_run_to_closure_is_bit_identical():
+    ds = woundheal.simulate(Params(), seed=0)
+    assert ds.attrs["closed"] == 1 and ds.attrs["n_steps"] == 1897
+    assert trajectory_sha256(ds) == DEFAULT
