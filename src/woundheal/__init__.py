@@ -12,7 +12,7 @@ try:
 except PackageNotFoundError:  # pragma: no cover - running from a source tree
     __version__ = "0.0.0+src"
 
-from .params import Params, ParamError, load_params  # noqa: E402
+from .model.params import Params, ParamError, load_params  # noqa: E402
 
 __all__ = ["Params", "ParamError", "load_params", "simulate", "__version__"]
 
@@ -21,7 +21,7 @@ def __getattr__(name):
     # keep `import woundheal` light (per-job start-up is measured): the simulator, with its numba
     # kernels and xarray, loads only when used
     if name == "simulate":
-        from .simulation import simulate
+        from .model.simulation import simulate
 
         return simulate
     raise AttributeError(name)

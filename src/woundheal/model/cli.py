@@ -70,8 +70,8 @@ def _progress_printer(quiet: bool):
 
 
 def _run(args) -> int:
-    from .atomic import output_problem
-    from .cli import CLIError
+    from ..io.atomic import output_problem
+    from ..cli import CLIError
     from .params import ParamError, load_params
 
     try:

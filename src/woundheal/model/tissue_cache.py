@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .atomic import atomic_write
+from ..io.atomic import atomic_write
 from .state import SimState
 
 # bump when make_wounded_tissue changes what it builds: old entries then simply stop matching

@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from .adhesion import bond_energy
-from .atomic import atomic_write
+from ..io.atomic import atomic_write
 from .energy import purse_string_energy, tissue_energy
 from .geometry import cell_geometry
 from .motility import PS, purse_string_edges
@@ -147,7 +147,7 @@ class Recorder:
     def to_dataset(self, sim, wall_time=math.nan):
         import xarray as xr
 
-        from . import __version__
+        from .. import __version__
 
         p, st = sim.p, sim.st
         s = self.series
