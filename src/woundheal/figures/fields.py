@@ -194,8 +194,9 @@ S15_TIMES = (30.0, 36.0, 42.0)
 
 def _usable(paths) -> tuple[list, list[str]]:
     """The Frames of the replicates that have per-frame geometry, and why the others were left
-    out (runs the model could not complete are recorded without frames, pipeline.failed_run):
-    a panel then draws the runs that exist instead of failing the whole figure."""
+    out (runs the model could not complete are recorded without frames,
+    woundheal.pipeline.runs.failed_run): a panel then draws the runs that exist instead of
+    failing the whole figure."""
     fr, why = [], []
     for p in sorted(map(str, paths)):
         with xr.open_dataset(p) as ds:
@@ -430,7 +431,7 @@ def traction_kymographs(paths, bin_width: float = 2.0, r_max: float = KYMO_R_MAX
 def _leading_edge_bonds(f, t):
     """Bound vertices of frame t's leading-edge cells, excluding vertices shared by a crawling
     and a purse-string cell (A41, as :func:`woundheal.observables.bond_angles`): (slots, mode)."""
-    from ..observables._frames import CRAWL, PS
+    from ..model.motility import CRAWL, PS
 
     md = f.mode[t]
     wc = np.nonzero(md > 0)[0]
@@ -634,7 +635,7 @@ def field_sweeps(figure: str) -> dict[str, tuple[str, ...]]:
 # ---------------------------------------------------------------------------- assembly
 def figure_fields(figure: str, table, inputs: Sequence | None = None) -> dict[str, xr.Dataset]:
     """``{"<sweep>/<field>": Dataset}`` for ``figure`` from its grid table (rows with ``sweep``,
-    ``run_id``, ``replicate`` and the swept columns, as in :func:`woundheal.pipeline.expand_grid`)
+    ``run_id``, ``replicate`` and the swept columns, as in :func:`woundheal.pipeline.grid.expand_grid`)
     and the trajectory files ``results/runs/<run_id>/rep<k>.nc`` (``inputs``: the files, to
     locate the runs directory; default ``results/runs``). Points are stacked along ``point``
     with their swept values as coordinates; a sweep of one point has no ``point`` dimension."""
@@ -695,11 +696,11 @@ def _fill_placeholders(parts: list[xr.Dataset]) -> list[xr.Dataset]:
 
 def write_fields(fields: Mapping[str, xr.Dataset], out) -> Path:
     """Write ``{"<sweep>/<field>": Dataset}`` as one netCDF file with a group each (atomically)."""
-    from ..pipeline import _atomic_netcdf, _sanitize_attrs
+    from ..io.netcdf import netcdf_safe, write_netcdf
 
-    tree = xr.DataTree.from_dict({f"/{k}": _sanitize_attrs(v.copy()) for k, v in fields.items()})
+    tree = xr.DataTree.from_dict({f"/{k}": netcdf_safe(v.copy()) for k, v in fields.items()})
     tree.attrs["fields"] = ",".join(fields)
-    return _atomic_netcdf(tree, out)
+    return write_netcdf(tree, out)
 
 
 def read_fields(path) -> dict[str, xr.Dataset]:

@@ -18,10 +18,12 @@ The split: :func:`panel_frame` extracts one frame's drawing data (pure numpy, no
 (fixed axis limits, no re-layout, so a frame costs one Agg draw); :func:`render_video` plays the
 panels through a writer, :func:`video_writer`: MP4 (H.264) through the ``ffmpeg`` binary when
 one is found (:func:`find_ffmpeg`), otherwise an animated GIF through Pillow. Output goes to a
-temporary name and is renamed (:func:`woundheal.atomic.atomic_write`).
+temporary name and is renamed (:func:`woundheal.io.atomic.atomic_write`).
 
 Frames are subsampled to at most ``max_frames`` video frames (150 by default, at 12 fps: 12.5 s
 of video) spread evenly over the longest panel's duration.
+
+Which runs a video shows, and its workflow job: :mod:`woundheal.pipeline.videos`.
 """
 from __future__ import annotations
 
@@ -37,7 +39,7 @@ import numpy as np
 
 __all__ = ["MODE_COLOURS", "MODE_NAMES", "find_ffmpeg", "video_format", "PanelSpec",
            "panel_frame", "traction_arrows", "video_times", "PanelArtists", "video_writer",
-           "render_video", "render_video_job"]
+           "render_video"]
 
 log = logging.getLogger("woundheal.video")
 
@@ -131,7 +133,7 @@ def traction_arrows(f, t: int, spacing: float = 3.0, window=None) -> dict | None
     frame ``t``, block-averaged onto a grid of ``spacing`` um: ``x``, ``y``, ``tx``, ``ty`` (1-D
     arrays) and ``time`` (min) of the substrate frame. ``window`` = (x0, x1, y0, y1) keeps the
     arrows inside it. None if the trajectory has no substrate frame up to ``t``."""
-    from .observables import traction_field
+    from ..observables import traction_field
 
     if not f.has_substrate:
         return None
@@ -331,7 +333,7 @@ def _load(traj, tractions: bool):
     a run that stored them every frame: about 200 kB per frame at N = 150) are not read."""
     import xarray as xr
 
-    from .observables import open_trajectory
+    from ..observables import open_trajectory
 
     if tractions or not isinstance(traj, (str, Path)):
         return open_trajectory(traj)
@@ -384,8 +386,8 @@ def render_video(panels: Sequence[PanelSpec], out, title: str = "", columns: int
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
 
-    from .atomic import atomic_write
-    from .observables import frames
+    from ..io.atomic import atomic_write
+    from ..observables import frames
 
     out = Path(out)
     if out.suffix.lower() == ".mp4" and find_ffmpeg() is None:
@@ -396,7 +398,7 @@ def render_video(panels: Sequence[PanelSpec], out, title: str = "", columns: int
     for p in panels:
         ds = _load(p.trajectory, tractions)
         if int(ds.attrs.get("failed", 0)) or "time" not in ds:
-            # a failed run's record (woundheal.pipeline.failed_run) has no frames
+            # a failed run's record (woundheal.pipeline.runs.failed_run) has no frames
             opened.append((p, None, f"run failed:\n{ds.attrs.get('error_type', '')}"))
             log.warning("panel %r: the run failed (%s: %s)", p.label, ds.attrs.get("error_type", ""),
                         str(ds.attrs.get("error", ""))[:200])
@@ -521,35 +523,3 @@ def _nice(x: float) -> float:
     m = x / 10 ** e
     m = 1 if m < 1.5 else 2 if m < 3.5 else 5 if m < 7.5 else 10
     return float(m * 10 ** e)
-
-
-def render_video_job(spec: dict, trajectories: Sequence, out, log_path=None) -> Path:
-    """One video of the workflow (``workflow/rules/videos.smk``): ``spec`` = the video's config
-    entry resolved by :func:`woundheal.pipeline.video_panels` (``title``, ``tractions``,
-    ``columns``, ``panels`` with ``label`` and ``source``, and the settings of
-    :data:`woundheal.pipeline.VIDEO_SETTINGS`), ``trajectories`` = replicate 0 of each panel's
-    run, in panel order. Progress goes to ``log_path``."""
-    from .pipeline import VIDEO_SETTINGS, _setup_log
-
-    panels = spec["panels"]
-    if len(panels) != len(trajectories):
-        raise ValueError(f"{len(panels)} panels but {len(trajectories)} trajectories")
-    handlers = _setup_log(log_path)
-    vlog = logging.getLogger("woundheal.video")
-    for h in handlers:
-        vlog.addHandler(h)
-    vlog.setLevel(logging.INFO)
-    try:
-        for p, path in zip(panels, trajectories):
-            vlog.info("panel %r: %s -> %s", p["label"], p["source"], path)
-        s = {k: spec.get(k, d) for k, d in VIDEO_SETTINGS.items()}
-        return render_video([PanelSpec(t, p["label"], p["source"]) for p, t in zip(panels, trajectories)],
-                            out, title=spec.get("title", ""), columns=spec.get("columns"),
-                            fps=s["fps"], max_frames=s["max_frames"], dpi=s["dpi"],
-                            panel_size=s["panel_size"], tractions=bool(spec.get("tractions", True)),
-                            view_radii=s["view_radii"], arrow_spacing=s["arrow_spacing"])
-    finally:
-        for h in handlers:
-            vlog.removeHandler(h)
-            logging.getLogger("woundheal.pipeline").removeHandler(h)
-            h.close()

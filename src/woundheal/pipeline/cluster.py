@@ -49,7 +49,7 @@ FIELDS_RUNTIME_MIN = 30
 
 @lru_cache(maxsize=None)
 def _params(params_json: str, scene_json: str):
-    from .params import Params
+    from ..model.params import Params
 
     d = dict(json.loads(params_json))
     d.update(json.loads(scene_json))
@@ -57,7 +57,7 @@ def _params(params_json: str, scene_json: str):
 
 
 def _p(run: Mapping):
-    """The Params of a run-table row (``woundheal.pipeline.run_table``: params, scene as JSON)."""
+    """The Params of a run-table row (``woundheal.pipeline.grid.run_table``: params, scene as JSON)."""
     params, scene = run["params"], run["scene"]
     if not isinstance(params, str):
         params = json.dumps(params, sort_keys=True)
