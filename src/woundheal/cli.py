@@ -15,7 +15,7 @@ import sys
 
 # module path of each subcommand group; imported lazily so `woundheal --help` stays fast
 _SUBCOMMANDS = [
-    "woundheal.run_cli",
+    "woundheal.model.cli",
     "woundheal.observables.cli",
     "woundheal.tracker.cli",
 ]

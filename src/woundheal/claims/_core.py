@@ -167,7 +167,7 @@ class Summaries:
 
 def load_summaries(results: str | Path, figures: Iterable[str] | None = None) -> dict:
     """``{figure: {sweep: Dataset}}`` of every ``results/<figure>/summary.nc`` that exists."""
-    from ..pipeline import read_summary
+    from ..io.netcdf import read_summary
 
     results = Path(results)
     out = {}

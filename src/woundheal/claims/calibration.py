@@ -328,7 +328,7 @@ def c11(s):
 
 @check("C12", "3 pN x 1e5 motors = 300 nN = default gamma_ps")
 def c12(s):
-    from ..params import Params
+    from ..model.params import Params
 
     prod = 3e-3 * 1e5  # nN
     g = float(Params().gamma_ps)

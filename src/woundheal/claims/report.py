@@ -14,7 +14,7 @@ from datetime import datetime, timezone
 from pathlib import Path
 from typing import Iterable, Sequence
 
-from ..atomic import atomic_write
+from ..io.atomic import atomic_write
 from ._core import FAIL, NOT_RUN, PASS, VERDICTS, ClaimResult, counts, evaluate, load_summaries
 from .catalogue import CALIBRATION_CLAIMS
 from .spec_tests import test_text

@@ -255,8 +255,8 @@ def c38(s):
 @check("C39", "catch-bond k_off(0) = 25.006 +- 0.001 /hr; slip-corrected lifetime maximum at f* = 3.881 uN "
               "(k_off = 8.826 /hr); rises then falls")
 def c39(s):
-    from ..adhesion import catch_bond_koff
-    from ..params import Params
+    from ..model.adhesion import catch_bond_koff
+    from ..model.params import Params
 
     p = Params()
     k0, k1 = float(p.catch_k0), float(p.catch_k1)

@@ -1,6 +1,6 @@
 """One module per paper figure, each a function ``plot(summary, fields=None) -> Figure`` from the
 figure's summary (``{sweep: xarray.Dataset}``, written by
-:func:`woundheal.pipeline.summarize_figure`) and, for panels drawn from whole trajectories
+:func:`woundheal.pipeline.summaries.summarize_figure`) and, for panels drawn from whole trajectories
 (snapshots, kymographs, distributions), its fields (``{"<sweep>/<field>": Dataset}``, written by
 :func:`woundheal.figures.fields.figure_fields`) to a matplotlib Figure laid out like the paper's
 panels, axes in the paper's units, explaining itself on the canvas (:mod:`._common`: a panel
@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import importlib
 
-__all__ = ["plot", "IMPLEMENTED", "PANELS", "MISSING"]
+__all__ = ["plot", "new_figure", "IMPLEMENTED", "PANELS", "MISSING"]
 
 #: figure -> panels drawn by its module
 PANELS = {
@@ -57,3 +57,13 @@ def plot(figure: str, summary, fields=None):
         raise NotImplementedError(f"figure '{figure}' has no module yet (missing: {MISSING.get(figure, 'all')})")
     mod = importlib.import_module(f".{figure}", __name__)
     return mod.plot(summary, fields=fields or {})
+
+
+def __getattr__(name):
+    # the house style's canvas, for the studies' own figures; loaded (with matplotlib) only when
+    # used, so that the workflow can read IMPLEMENTED at DAG build without matplotlib
+    if name == "new_figure":
+        from ._common import new_figure
+
+        return new_figure
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -276,8 +276,8 @@ def render(track_dirs: Mapping, summary=None, out_png=None, out_pdf=None, out_cs
     model out), write the figure (PNG/PDF) and :func:`table` (CSV), atomically. Returns the table."""
     import matplotlib.pyplot as plt
 
-    from ..atomic import atomic_write
-    from ..pipeline import read_summary
+    from ..io.atomic import atomic_write
+    from ..io.netcdf import read_summary
 
     measured = read_measured(track_dirs, labels)
     sim = None

@@ -12,8 +12,8 @@ from ._common import MODE_COLORS, MODE_NAMES, TC, has, lines, missing_reason, ne
 
 def lifetime_curves(f_uN):
     """Lifetimes (min) at forces f (uN): catch (slip-signed), catch as printed, constant."""
-    from ..adhesion import catch_bond_koff
-    from ..params import Params
+    from ..model.adhesion import catch_bond_koff
+    from ..model.params import Params
 
     p = Params()
     fn = getattr(catch_bond_koff, "py_func", catch_bond_koff)
@@ -53,7 +53,7 @@ def plot(summary, fields=None):
     panel_label(ax, "D")
     d = summary.get("D")
     if has(d, TC):
-        from ..params import Params
+        from ..model.params import Params
 
         k_on = Params().k_on
         d = d.assign_coords(duty_ratio=("k_off", k_on / (k_on + d["k_off"].values)))

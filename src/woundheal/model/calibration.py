@@ -21,8 +21,8 @@ from .simulation import Simulation
 from .state import SimState
 from . import topology
 
-__all__ = ["single_cell_speed", "calibrate_f_p", "single_cell_state", "calibration_summary",
-           "calibrated_f_p", "f_p_key", "CALIBRATION_VERSION", "FP_TARGET", "FP_SEEDS"]
+__all__ = ["single_cell_speed", "calibrate_f_p", "single_cell_state", "calibrated_f_p", "f_p_key",
+           "CALIBRATION_VERSION", "FP_TARGET", "FP_SEEDS"]
 
 #: the paper's single-cell speed (um/hr) and the seeds of the C03 search
 FP_TARGET = 15.0
@@ -140,52 +140,6 @@ def calibrate_f_p(params: Params, target: float = 15.0, seeds=(0, 1, 2), tol: fl
     raise RuntimeError(f"f_p calibration did not converge (last {f:.4g} uN, {s:.3f} um/hr)")
 
 
-def calibration_summary(seeds, params: Params | None = None, duration_min: float = 120.0,
-                        out=None, log=None, variants=None):
-    """C03 as a pipeline step: the single-cell speed (um/hr) of one isolated crawling cell per seed,
-    as the sweep ``single_cell`` of the pseudo-figure ``methods`` (``results/methods/summary.nc``)
-    that :mod:`woundheal.claims` reads. ``seeds``: one per replicate (from the config's base,
-    :func:`woundheal.pipeline.seed_for`). ``variants``: ``{label: overrides}``, each written as
-    the sensitivity-variant sweep ``single_cell__<label>`` (default: the literal reading, so the
-    report shows C03 of both readings). Returns ``{sweep: Dataset}``; writes it atomically to
-    ``out`` when given."""
-    base = params or Params()
-    variants = {"literal": {"reading": "literal"}} if variants is None else variants
-    summary = {"single_cell": _single_cell_sweep(seeds, base, duration_min, log, "single_cell")}
-    for label, ov in variants.items():
-        name = f"single_cell__{label}"
-        summary[name] = _single_cell_sweep(seeds, base.replace(**ov), duration_min, log, name)
-    if out is not None:
-        from .pipeline import write_summary
-
-        write_summary(summary, out)
-    return summary
-
-
-def _single_cell_sweep(seeds, params, duration_min, log, name):
-    import xarray as xr
-
-    p = params.resolved()
-    rows = []
-    for i, seed in enumerate(seeds):
-        r = single_cell_speed(p, int(seed), duration_min)
-        rows.append((r["speed"], r["speed_along"]))
-        if log is not None:
-            log.info("%s %d/%d (seed %d): %.3f um/hr", name, i + 1, len(seeds), seed, r["speed"])
-    a = np.array(rows, dtype=float).reshape(-1, 2)
-    rep = np.arange(len(seeds))
-    ds = xr.Dataset(
-        dict(single_cell_speed=("replicate", a[:, 0], dict(units="um hr-1", long_name="centroid speed of an "
-                                "isolated crawling cell with fixed polarity", figure="Methods, C03")),
-             single_cell_speed_along=("replicate", a[:, 1], dict(units="um hr-1", long_name="its component "
-                                      "along the polarity", figure="Methods, C03")),
-             seed=("replicate", np.asarray(seeds, dtype=np.int64))),
-        coords=dict(replicate=rep))
-    ds.attrs.update(f_p_uN=float(p.f_p), duration_min=float(duration_min), transient_min=10.0,
-                    figure="methods", sweep=name, reading=p.reading)
-    return ds
-
-
 def calibration_reference(params: Params) -> Params:
     """The parameters of the C03 calibration of ``params``: its :data:`CALIBRATION_INPUTS`
     (reading fields resolved), every other field at its default."""
@@ -213,7 +167,7 @@ def _shipped_table() -> dict:
     import json
     from pathlib import Path
 
-    f = Path(__file__).parent / "data" / "f_p_calibrated.json"
+    f = Path(__file__).parents[1] / "data" / "f_p_calibrated.json"
     return json.loads(f.read_text()) if f.exists() else {}
 
 
@@ -231,7 +185,7 @@ def calibrated_f_p(params: Params, log=None) -> float:
     stored (atomically) when missing, so a change of any input can never reuse a stale value."""
     import json
 
-    from .atomic import write_json
+    from ..io.atomic import write_json
 
     key = f_p_key(params)
     hit = _shipped_table().get(key)

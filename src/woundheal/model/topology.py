@@ -1,6 +1,6 @@
 """Topology changes: edge subdivision and merging (A08) and T1 transitions (Section 3.11, A25).
 
-All operations act in place on the flat arrays of :class:`woundheal.state.SimState` and keep the
+All operations act in place on the flat arrays of :class:`woundheal.model.state.SimState` and keep the
 vertex -> cell table ``vc, vcn`` current. Callers reserve capacity first
 (:meth:`SimState.ensure_capacity`).
 
@@ -433,7 +433,7 @@ def t1_transitions(cells, cell_n, vc, vcn, x, y, alive, bound, node, n_vert, L_s
 
 
 def boundary(st, min_loop_area=1.0):
-    """Boundary structure of the current mesh (see :func:`woundheal.mesh.boundary_structure`)."""
+    """Boundary structure of the current mesh (see :func:`woundheal.model.mesh.boundary_structure`)."""
     from .mesh import boundary_structure
 
     return boundary_structure(st.cells, st.cell_n, st.vc, st.vcn, st.x, st.y, st.n_vert,

@@ -3,7 +3,7 @@ xarray objects with dimensions, coordinates and ``units`` attributes (no plottin
 
 Families (one module each): :mod:`.closure` (A(t), t_c, R_eff, edge speed, PS coverage),
 :mod:`.traction_obs` (grid tractions, SE(t), <SE>, mu_eff, traction kymographs, S15 comparison;
-the grid method itself is :mod:`woundheal.traction`), :mod:`.kinematics` (velocity kymographs,
+the grid method itself is :mod:`woundheal.model.traction`), :mod:`.kinematics` (velocity kymographs,
 theta, guidance, C_vv), :mod:`.topology` (T1 rates, leading-edge cells), :mod:`.geometry`
 (curvature, normal velocity, wound shape, shape index, tissue energy), :mod:`.adhesion` (bond
 angles), :mod:`.summary` (:func:`summarize`, :func:`stack_runs`). Definitions, sign conventions

@@ -18,7 +18,7 @@ from functools import cached_property
 import numpy as np
 import xarray as xr
 
-from ..substrate import Lattice
+from ..model.substrate import Lattice
 from . import _kernels as K
 
 BULK, CRAWL, PS = 0, 1, 2
@@ -85,7 +85,7 @@ class Frames:
 
     # ------------------------------------------------------------------ parameters
     def param(self, name, default=None):
-        from ..params import Params
+        from ..model.params import Params
 
         if name in self.params:
             return self.params[name]

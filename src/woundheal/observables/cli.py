@@ -53,7 +53,7 @@ def _positive_int(s: str) -> int:
 
 
 def _grid_spacing(s: str) -> float:
-    from ..params import FIELD_INFO
+    from ..model.params import FIELD_INFO
 
     lo, hi = FIELD_INFO["grid_spacing"]["lo"], FIELD_INFO["grid_spacing"]["hi"]
     try:
@@ -184,9 +184,9 @@ def format_summary(ds, full: bool = False, source: str | None = None) -> str:
 
 
 def write_summary(ds, path) -> None:
-    """Write atomically (woundheal.atomic.atomic_write: a temporary name beside ``path``, then
+    """Write atomically (woundheal.io.atomic.atomic_write: a temporary name beside ``path``, then
     rename; missing folders created)."""
-    from ..atomic import atomic_write
+    from ..io.atomic import atomic_write
 
     atomic_write(path, lambda tmp: ds.to_netcdf(tmp))
 
@@ -230,7 +230,7 @@ def read_trajectory(path):
 
 
 def run(args) -> int:
-    from ..atomic import output_problem
+    from ..io.atomic import output_problem
     from ..cli import CLIError
     from .summary import summarize
 

@@ -29,7 +29,7 @@ NO_GEOMETRY = "per-frame geometry not recorded (output_geometry was false)"
 
 def params_coords(f) -> dict:
     """0-d coordinates of the run's parameters (bools kept as bool), plus seed/replicate."""
-    from ..params import Params
+    from ..model.params import Params
 
     base = Params().to_dict()
     base.update({k: v for k, v in f.params.items() if k in base})

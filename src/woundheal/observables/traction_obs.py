@@ -6,7 +6,7 @@ Figures: Fig 1C/1F (T field, T_r kymograph), Fig 2B/2D, 3B, S8 B/D, S11 (<SE>), 
 S2 Fig A-E (maps, T_r and T_theta kymographs, SE(t)), S6 Fig (mean |T|), S10 Fig E (SE(t)),
 S15 Fig (method comparison). Claims C09-C11, C16-C19, C33-C37, C84, C85.
 
-Grid method and sign: :mod:`woundheal.traction` (Methods, spec A27). Tractions are the force
+Grid method and sign: :mod:`woundheal.model.traction` (Methods, spec A27). Tractions are the force
 per area the cells exert on the substrate, T = -h_s div sigma (the paper writes +h_s div sigma
 but describes cell-on-substrate directions), reported here in **Pa** (1 Pa = 1e-3 nN/um^2);
 stresses and strain-energy density in Pa; forces in nN; SE in nN um. The figures use the
@@ -23,7 +23,7 @@ import math
 import numpy as np
 import xarray as xr
 
-from .. import traction as TR
+from ..model import traction as TR
 from . import _kernels as K
 from ._frames import da, frames, time_window, trapezoid_mean
 from .closure import edge_velocity

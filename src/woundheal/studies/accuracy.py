@@ -31,7 +31,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from .atomic import atomic_write
+from ..io.atomic import atomic_write
 
 SERIES_DT = 0.6  # min, resampling step of A(t)
 
@@ -68,7 +68,7 @@ def load_study(path, scale: str = "paper") -> dict:
     through :class:`woundheal.Params`, so a wrong key or value fails here naming it."""
     import yaml
 
-    from .params import Params
+    from ..model.params import Params
 
     raw = yaml.safe_load(Path(path).read_text())
     if not isinstance(raw, dict) or "knobs" not in raw:
@@ -144,9 +144,9 @@ def run_knob_value(params: Mapping, seeds, out, tissue_cache=None, progress=None
     unstable step, an inverted cell) is kept as a failure with its message."""
     import xarray as xr
 
-    from .params import Params
-    from .pipeline import model_errors
-    from .simulation import simulate
+    from ..model.params import Params
+    from ..model import model_errors
+    from ..model.simulation import simulate
 
     p = Params.from_dict(dict(params))
     # load every compiled kernel this configuration uses before timing anything: the first run
@@ -258,7 +258,7 @@ def accuracy_table(study: Mapping, files: Mapping[tuple[str, str], Any]):
 def plot_accuracy(table, orders=None):
     """Error against wall time per knob (a Pareto view): one panel per knob, the three error
     measures as markers, each point labelled with its value; paper (P) and default (D) marked."""
-    from .figures._common import new_figure
+    from ..figures import new_figure
 
     knobs = list(dict.fromkeys(table["knob"]))
     ncol = 3

@@ -4,7 +4,7 @@ recorder, keeping only what the calibration (anchor) claims C01, C02, C05, C24 a
 A frame every ``frame_interval`` steps records the time (min), the wound area (um^2) and the
 purse-string coverage (PS wound length / wound length); :func:`anchor_run` reduces them to the
 per-run statistics. Nothing here is a claim verdict: the verdicts over replicates are made by
-:mod:`woundheal.calibration_study` with the spec's tests.
+:mod:`woundheal.studies.calibration` with the spec's tests.
 """
 from __future__ import annotations
 
@@ -13,8 +13,8 @@ import time as _time
 
 import numpy as np
 
-from .motility import PS
-from .params import Params
+from ..model.motility import PS
+from ..model.params import Params
 
 __all__ = ["anchor_run", "AnchorRecorder", "edge_speed_fit", "shrink_speedup_rho"]
 
@@ -92,7 +92,7 @@ def anchor_run(params: Params, seed: int, tissue_cache=None) -> dict:
     closure time ``t_c`` (min, NaN if censored), ``A42`` (A(42 min)/A(0)), coverage at 15 min and
     at 0.5 and 0.8 t_c, the C24 edge-speed fit, the C25 rho, wall time (s) and the error text of a
     run the model stopped (then the statistics are NaN)."""
-    from .simulation import Simulation, SimulationError
+    from ..model.simulation import Simulation, SimulationError
 
     t0 = _time.perf_counter()
     out = dict(seed=int(seed), t_c=math.nan, A42=math.nan, cov15=math.nan, cov_half=math.nan,

@@ -6,6 +6,10 @@ of its own (disjoint from the figures' seeds).
 
 Every other claim is validation and is never looked at here.
 
+Also here: :func:`calibration_summary`, C03 on the figures' own seeds as the pseudo-figure
+``methods`` that the claims report reads (the C03 search itself is part of the model,
+:mod:`woundheal.model.calibration`, since ``f_p = calibrated`` is resolved by it).
+
 Units: times in min, speeds in um/hr, forces in uN (f_p, as in Table 1).
 """
 from __future__ import annotations
@@ -15,14 +19,14 @@ import math
 
 import numpy as np
 
-from .params import READING_FIELDS, Params
+from ..model.params import READING_FIELDS, Params
 
 __all__ = ["ANCHORS", "run_point", "score_point", "MODES", "load_study", "point_token",
            "run_study_point", "choose", "study_table", "aggregate_study", "landscape_figure",
-           "ship_table"]
+           "ship_table", "calibration_summary"]
 
 #: the claims the calibration may look at (and nothing else); the report marks them
-from .claims.catalogue import CALIBRATION_CLAIMS as ANCHORS  # noqa: E402
+from ..claims.catalogue import CALIBRATION_CLAIMS as ANCHORS  # noqa: E402
 #: k_p (1/hr) of crawling, mixed and purse-string
 MODES = {"C": 0.0, "M": 4.0, "PS": 1000.0}
 
@@ -146,9 +150,9 @@ def point_token(point: dict) -> str:
 def run_study_point(point: dict, study: dict, out, log=None, tissue_cache=None) -> dict:
     """Calibrate f_p at ``point`` and run the anchor runs on the study's seeds; writes the point,
     f_p, the score and every run's row as JSON to ``out`` (atomically)."""
-    from .atomic import write_json
+    from ..io.atomic import write_json
 
-    from .calibration import calibrate_f_p
+    from ..model.calibration import calibrate_f_p
 
     pb = Params().replace(**point)
     fp, sp = calibrate_f_p(pb, seeds=tuple(study.get("fp_seeds", (0, 1, 2))),
@@ -186,7 +190,7 @@ def aggregate_study(files, out_csv, out_png, out_chosen) -> dict:
     """Table of every point (CSV), the score landscape (PNG) and the chosen point (JSON)."""
     import json
 
-    from .atomic import atomic_write, write_json
+    from ..io.atomic import atomic_write, write_json
 
     results = [json.loads(open(f).read()) for f in files]
     df = study_table(results)
@@ -256,10 +260,10 @@ def ship_table(readings=("calibrated",), extra=({"adhesion": "catch"}, {"adhesio
     import json
     from pathlib import Path
 
-    from . import calibration
-    from .atomic import write_json
+    from ..io.atomic import write_json
+    from ..model import calibration
 
-    path = Path(path or Path(__file__).parent / "data" / "f_p_calibrated.json")
+    path = Path(path or Path(__file__).parents[1] / "data" / "f_p_calibrated.json")
     table = json.loads(path.read_text()) if path.exists() else {}
     for rd in readings:
         for ex in ({},) + tuple(extra):
@@ -273,10 +277,59 @@ def ship_table(readings=("calibrated",), extra=({"adhesion": "catch"}, {"adhesio
     return table
 
 
-if __name__ == "__main__":  # python -m woundheal.calibration_study ship
+# ---------------------------------------------------------------------------- C03 of the figures' seeds
+def calibration_summary(seeds, params: Params | None = None, duration_min: float = 120.0,
+                        out=None, log=None, variants=None):
+    """C03 as a pipeline step: the single-cell speed (um/hr) of one isolated crawling cell per seed,
+    as the sweep ``single_cell`` of the pseudo-figure ``methods`` (``results/methods/summary.nc``)
+    that :mod:`woundheal.claims` reads. ``seeds``: one per replicate (from the config's base,
+    :func:`woundheal.pipeline.grid.seed_for`). ``variants``: ``{label: overrides}``, each written as
+    the sensitivity-variant sweep ``single_cell__<label>`` (default: the literal reading, so the
+    report shows C03 of both readings). Returns ``{sweep: Dataset}``; writes it atomically to
+    ``out`` when given."""
+    base = params or Params()
+    variants = {"literal": {"reading": "literal"}} if variants is None else variants
+    summary = {"single_cell": _single_cell_sweep(seeds, base, duration_min, log, "single_cell")}
+    for label, ov in variants.items():
+        name = f"single_cell__{label}"
+        summary[name] = _single_cell_sweep(seeds, base.replace(**ov), duration_min, log, name)
+    if out is not None:
+        from ..io.netcdf import write_summary
+
+        write_summary(summary, out)
+    return summary
+
+
+def _single_cell_sweep(seeds, params, duration_min, log, name):
+    import xarray as xr
+
+    from ..model.calibration import single_cell_speed
+
+    p = params.resolved()
+    rows = []
+    for i, seed in enumerate(seeds):
+        r = single_cell_speed(p, int(seed), duration_min)
+        rows.append((r["speed"], r["speed_along"]))
+        if log is not None:
+            log.info("%s %d/%d (seed %d): %.3f um/hr", name, i + 1, len(seeds), seed, r["speed"])
+    a = np.array(rows, dtype=float).reshape(-1, 2)
+    rep = np.arange(len(seeds))
+    ds = xr.Dataset(
+        dict(single_cell_speed=("replicate", a[:, 0], dict(units="um hr-1", long_name="centroid speed of an "
+                                "isolated crawling cell with fixed polarity", figure="Methods, C03")),
+             single_cell_speed_along=("replicate", a[:, 1], dict(units="um hr-1", long_name="its component "
+                                      "along the polarity", figure="Methods, C03")),
+             seed=("replicate", np.asarray(seeds, dtype=np.int64))),
+        coords=dict(replicate=rep))
+    ds.attrs.update(f_p_uN=float(p.f_p), duration_min=float(duration_min), transient_min=10.0,
+                    figure="methods", sweep=name, reading=p.reading)
+    return ds
+
+
+if __name__ == "__main__":  # python -m woundheal.studies.calibration ship
     import sys
 
     if sys.argv[1:] == ["ship"]:
         ship_table()
     else:
-        raise SystemExit("usage: python -m woundheal.calibration_study ship")
+        raise SystemExit("usage: python -m woundheal.studies.calibration ship")

@@ -41,9 +41,9 @@ K_P = (0.0, 1000.0)
 
 
 def _one(params: Mapping, seed: int, tissue_cache) -> dict:
-    from .params import Params
-    from .pipeline import model_errors
-    from .simulation import simulate
+    from ..model.params import Params
+    from ..model import model_errors
+    from ..model.simulation import simulate
 
     t0 = time.perf_counter()
     try:
@@ -92,8 +92,8 @@ def passive_energy(seed: int = 2, t_max: float = 60.0, tissue_cache=None) -> dic
     """A passive tissue (v0 = f_p = gamma_ps = 0, no adhesion kinetics) relaxing for ``t_max``
     min: the largest increase of tissue + substrate spring energy between frames, relative to
     the initial energy (must be <= 0 up to round-off)."""
-    from .params import Params
-    from .simulation import simulate
+    from ..model.params import Params
+    from ..model.simulation import simulate
 
     ds = simulate(Params(t_max=t_max, v0=0.0, f_p=0.0, gamma_ps=0.0, k_on=0.0, k_off=0.0),
                   seed, tissue_cache=tissue_cache)
@@ -161,7 +161,7 @@ def scale_extra(config) -> dict:
 
 def corner_step(config, token: str, out, tissue_cache=None, log=print) -> Path:
     """Rule ``corner_run``: one corner at one k_p, both steps, as JSON."""
-    from .atomic import write_json
+    from ..io.atomic import write_json
 
     c, k = jobs()[token]
     return write_json(run_corner(c, k, tissue_cache=tissue_cache, extra=scale_extra(config),
@@ -169,7 +169,7 @@ def corner_step(config, token: str, out, tissue_cache=None, log=print) -> Path:
 
 
 def passive_step(config, out, tissue_cache=None) -> Path:
-    from .atomic import write_json
+    from ..io.atomic import write_json
 
     t = 60.0 if config.get("scale", "paper") == "paper" else 3.0
     return write_json(passive_energy(t_max=t, tissue_cache=tissue_cache), out)
@@ -180,7 +180,7 @@ def report_step(inputs: Sequence, passive_json, csv, png, pdf=None) -> None:
     and the figure."""
     import pandas as pd
 
-    from .atomic import atomic_write
+    from ..io.atomic import atomic_write
 
     rows = [json.loads(Path(p).read_text()) for p in inputs]
     df = pd.concat([corner_table(rows), pd.DataFrame([json.loads(Path(passive_json).read_text())])],

@@ -2,7 +2,7 @@
 
 A *scene* is the part of a run's configuration that a figure chooses for its own needs rather
 than for the physics: which outputs are recorded (``output_geometry``, ``output_substrate`` and
-how often, ``strain_energy_every``, ``frame_interval``: :data:`woundheal.pipeline.SCENE_KEYS`)
+how often, ``strain_energy_every``, ``frame_interval``: :data:`woundheal.pipeline.grid.SCENE_KEYS`)
 and, where a figure's claims allow it, a cheaper model part (the rigid substrate; T1s off is
 S10 Fig's own swept parameter, not a reduction). The pipeline merges the scenes of every sweep
 that uses a run (booleans OR, intervals minimum), so each distinct merged scene is one cost class.
@@ -32,7 +32,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from .atomic import write_json
+from ..io.atomic import write_json
 
 __all__ = ["FULL_SCENE", "MODEL_CANDIDATES", "scene_label", "distinct_scenes",
            "measure_outputs", "measure_model_reduction", "decide", "scene_figure"]
@@ -75,9 +75,9 @@ def scene_label(scene: Mapping) -> str:
 def distinct_scenes(config) -> list[dict]:
     """The merged scenes of the config's runs: ``[{scene, label, n_points, n_runs, users}]``,
     most used first (``n_runs`` counts replicates)."""
-    from . import pipeline
+    from ..pipeline import grid
 
-    rt = pipeline.run_table(config)
+    rt = grid.run_table(config)
     out = []
     for s, g in rt.groupby("scene"):
         users = sorted({u for us in g["users"] for u in us.split()})
@@ -89,9 +89,9 @@ def distinct_scenes(config) -> list[dict]:
 
 def _run(params: Mapping, seed: int, tissue_cache, keep_file: Path | None = None) -> dict:
     """One simulation: wall time (s, tissue excluded), trajectory bytes, A(t)/A(0), SE(t), t_c."""
-    from .params import Params
-    from .pipeline import model_errors
-    from .simulation import simulate
+    from ..model.params import Params
+    from ..model import model_errors
+    from ..model.simulation import simulate
 
     t0 = time.perf_counter()
     c0 = time.process_time()
@@ -109,7 +109,7 @@ def _run(params: Mapping, seed: int, tissue_cache, keep_file: Path | None = None
     cpu = time.process_time() - c0
     nbytes = math.nan
     if keep_file is not None:
-        from .trajectory import write
+        from ..model.trajectory import write
 
         write(ds, keep_file)   # as the pipeline writes it (compressed)
         nbytes = keep_file.stat().st_size
@@ -177,12 +177,12 @@ def measure_model_reduction(config, sweep: str, n_seeds: int = 3, tissue_cache=N
     both means and logged): mean closure
     times (min, censored runs count as t_max), the replicate SEM, |Delta t_c| / t_c, max
     |Delta A/A(0)|, and the wall-time ratio reduced / full."""
-    from . import pipeline
+    from ..pipeline import grid
 
     cand = MODEL_CANDIDATES[sweep]
     name, claim, tol, at = cand["name"], cand["claim"], cand["tolerance"], cand["at"]
     fig, sw = sweep.split("/")
-    g = pipeline.expand_grid(config, fig)
+    g = grid.expand_grid(config, fig)
     g = g[g["sweep"] == sw]
     if g.empty:
         raise ValueError(f"{sweep}: no such sweep in the config")
@@ -233,7 +233,7 @@ def measure_model_reduction(config, sweep: str, n_seeds: int = 3, tissue_cache=N
 def decide(config, m: Mapping) -> dict:
     """Use a model reduction only inside its claim's tolerance and only if it saves time net of
     the runs it would stop sharing. Returns ``decision`` and ``why``."""
-    from . import pipeline
+    from ..pipeline import grid
 
     fig, sw = m["sweep"].split("/")
     if m["claim"] == "C07":
@@ -251,11 +251,11 @@ def decide(config, m: Mapping) -> dict:
     # sharing is judged on the config without the reduction (where it is already applied, the
     # reduced points no longer share and would hide the cost of the runs they stopped sharing)
     base = _without_reduction(config, [m["sweep"], *MODEL_CANDIDATES[m["sweep"]]["companions"]])
-    rt = pipeline.run_table(base)
+    rt = grid.run_table(base)
     ids = set()
     for sweep in [m["sweep"], *MODEL_CANDIDATES[m["sweep"]]["companions"]]:
         f_, s_ = sweep.split("/")
-        g = pipeline.expand_grid(base, f_)
+        g = grid.expand_grid(base, f_)
         ids |= set(g[g["sweep"] == s_]["run_id"])
     sub = rt[rt["run_id"].isin(ids)]
     users = [len([u for u in us.split() if u not in (m["sweep"], *MODEL_CANDIDATES[m["sweep"]]["companions"])])
@@ -346,7 +346,7 @@ def report_step(outputs_json, reduction_jsons: Sequence, csv, png, pdf=None) -> 
     and the figure."""
     import pandas as pd
 
-    from .atomic import atomic_write
+    from ..io.atomic import atomic_write
 
     outs = json.loads(Path(outputs_json).read_text())
     reds = [json.loads(Path(p).read_text()) for p in reduction_jsons]

@@ -28,7 +28,7 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-from ..atomic import atomic_write  # noqa: F401 - part of this module's API
+from ..io.atomic import atomic_write  # noqa: F401 - part of this module's API
 
 __all__ = ["TrackerInputError", "FrameSource", "open_frames", "read_times", "natural_key",
            "read_imagej_rois", "staging_dir", "atomic_write", "write_frame_folder",
