@@ -17,7 +17,7 @@ from snakemake.utils import min_version
 min_version("9.0")
 
 # a YAML error in config/config.yaml as one line naming the file and line (Snakemake names neither)
-from woundheal.pipeline import ConfigError, read_config_file
+from woundheal.pipeline.configuration import ConfigError, read_config_file
 
 if os.path.exists("config/config.yaml"):
     try:

@@ -9,7 +9,7 @@ displacements to work on (a default run records none; its summary is also timed,
 displacements dropped). With RUN.nc the run's wall time is read from the file's
 ``wall_time_s`` + ``tissue_time_s`` attributes. Every observable is timed on a fresh copy of the
 Dataset, so the shared extraction (centroids, wound loops, edge tables) is included in each
-figure; numba compilation is done before timing. Also times ``woundheal.traction.strain_energy``
+figure; numba compilation is done before timing. Also times ``woundheal.model.traction.strain_energy``
 on a 200 um x 200 um lattice (the per-frame call the simulator makes).
 """
 from __future__ import annotations
@@ -30,8 +30,8 @@ def _timed(fn, repeat=1):
 
 
 def bench_strain_energy():
-    from woundheal import traction
-    from woundheal.substrate import make_lattice
+    from woundheal.model import traction
+    from woundheal.model.substrate import make_lattice
 
     a = math.sqrt(2.0 / (math.sqrt(3.0) * 0.6))
     lat = make_lattice(-100, 100, -100, 100, a)
@@ -67,7 +67,7 @@ def main(argv=None):
 
     import woundheal
     import woundheal.observables as O
-    from woundheal import trajectory
+    from woundheal.model import trajectory
 
     if args.trajectory:
         ds = trajectory.read(args.trajectory)

@@ -39,14 +39,14 @@ def _inproc(code: str) -> dict:
 
 
 def startup(tmp: Path) -> dict:
-    out = dict(python=_py("pass"), import_pipeline=_py("import woundheal.pipeline"),
-               import_simulator=_py("import woundheal.simulation, woundheal.trajectory"))
+    out = dict(python=_py("pass"), import_pipeline=_py("import woundheal.pipeline.configuration"),
+               import_simulator=_py("import woundheal.model.simulation, woundheal.model.trajectory"))
     code = f"""
 import json, time
 t0 = time.perf_counter()
 import woundheal
 from woundheal import Params
-from woundheal.trajectory import write
+from woundheal.model.trajectory import write
 t1 = time.perf_counter()
 p = Params(**{TINY!r})
 ds = woundheal.simulate(p, seed=1); t2 = time.perf_counter()
@@ -82,8 +82,8 @@ def simulation_cost(steps: int) -> dict:
     code = f"""
 import json, time
 from woundheal import Params
-from woundheal.simulation import Simulation
-from woundheal.trajectory import Recorder
+from woundheal.model.simulation import Simulation
+from woundheal.model.trajectory import Recorder
 p = Params(output_geometry=False)
 t0 = time.perf_counter(); sim = Simulation(p, 1); t1 = time.perf_counter()
 sim.step()
@@ -97,16 +97,16 @@ print(json.dumps(dict(build=t1 - t0, per_step=(t3 - t2) / {steps})))
 
 
 def counts() -> list[str]:
-    from woundheal import pipeline
+    from woundheal.pipeline import configuration, grid
 
     lines = []
     for scale in ("paper", "quick", "tiny"):
-        cfg = pipeline.load_config(overrides={"scale": scale})
-        tab = pipeline.run_table(cfg)
+        cfg = configuration.load_config(overrides={"scale": scale})
+        tab = grid.run_table(cfg)
         batch = int(cfg.get("batch_size", 5))
-        jobs = sum(len(pipeline.replicate_chunks(n, batch)) for n in tab.n_replicates)
-        undup = sum(pipeline.expand_grid(cfg, f).drop_duplicates(["run_id", "replicate"]).shape[0]
-                    for f in pipeline.figure_names(cfg))
+        jobs = sum(len(grid.replicate_chunks(n, batch)) for n in tab.n_replicates)
+        undup = sum(grid.expand_grid(cfg, f).drop_duplicates(["run_id", "replicate"]).shape[0]
+                    for f in grid.figure_names(cfg))
         lines.append(f"  {scale:5s}: {len(tab):4d} points, {int(tab.n_replicates.sum()):5d} runs "
                      f"({undup} before dedup across figures), {jobs} simulation jobs + "
                      f"{len(tab)} point summaries")

@@ -29,7 +29,7 @@ SHARED = Path(os.environ.get("WOUNDHEAL_SHARED", REPO.parent / "shared"))
 
 def fresh_process_times() -> dict:
     """JIT (empty cache) and cached start-up, each in a new interpreter."""
-    code = ("import time; t0=time.perf_counter(); import woundheal; from woundheal.simulation import Simulation;"
+    code = ("import time; t0=time.perf_counter(); import woundheal; from woundheal.model.simulation import Simulation;"
             "from woundheal import Params; t1=time.perf_counter();"
             "s=Simulation(Params(), 0); t2=time.perf_counter(); s.step(); t3=time.perf_counter();"
             "print(f'{t1-t0} {t2-t1} {t3-t2}')")
@@ -61,7 +61,7 @@ def evolver_ms_per_eval(n_eval=100) -> float | None:
 
 def step_profile(sim, n=200) -> dict:
     """Time per call of each part of a step (ms), by wrapping the kernels the step calls."""
-    import woundheal.simulation as S
+    import woundheal.model.simulation as S
 
     names = ["update_adhesions", "wound_segments", "update_modes_stochastic", "rigid_bond_step"]
     acc = {}
@@ -122,8 +122,8 @@ def main():
 
     import woundheal
     from woundheal import Params
-    from woundheal.energy import cell_forces
-    from woundheal.simulation import Simulation
+    from woundheal.model.energy import cell_forces
+    from woundheal.model.simulation import Simulation
 
     print("== fresh processes (numba cache empty, then warm) ==")
     fp = fresh_process_times()

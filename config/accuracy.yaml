@@ -2,7 +2,7 @@
 # around the defaults, every other parameter held, the same seeds at every value (paired), and
 # each run's closure time, time-mean strain energy <SE> and wound-area curve A(t)/A(0) are
 # compared with the finest value's (the reference). Wall time is the simulation's own (the
-# initial tissue is cached per seed and not counted). Read and validated by woundheal.accuracy;
+# initial tissue is cached per seed and not counted). Read and validated by woundheal.studies.accuracy;
 # built by `snakemake -j2 accuracy` (not part of `all`).
 
 # the scene every knob is measured on: the default wound (R = 15 um, k_p = 4) under the default

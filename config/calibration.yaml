@@ -4,10 +4,10 @@
 # validation and is never looked at. Built by `snakemake -j2 calibrate` (not part of `all`):
 # results/calibration/points.csv (every point with each anchor's statistic),
 # landscape.png (the score landscape) and chosen.json (the point that becomes
-# params.READINGS["calibrated"]). Read and validated by woundheal.calibration_study.load_study.
+# params.READINGS["calibrated"]). Read and validated by woundheal.studies.calibration.load_study.
 
 # seeds of the calibration runs: a range of their own, disjoint from every seed the figures use
-# (those are sha256-derived 31-bit numbers, woundheal.pipeline.seed_for; tested)
+# (those are sha256-derived 31-bit numbers, woundheal.pipeline.grid.seed_for; tested)
 seeds: [1000, 1001, 1002, 1003, 1004, 1005, 1006, 1007, 1008, 1009]
 fp_seeds: [0, 1, 2]     # single-cell calibration seeds (C03), as calibration.FP_SEEDS
 t_max: 240.0            # min; a run still open then is censored

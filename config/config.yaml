@@ -5,9 +5,9 @@
 # Every simulated panel of the paper is a *sweep* of a figure: a grid of swept parameters (values
 # from the named grids of paper-spec.md section 0), parameters held for that sweep, a replicate
 # count and the scene outputs its observables need. Runs are deduplicated across all sweeps by
-# their canonical parameter set (woundheal.pipeline.run_id), so e.g. the default wound shared by
-# Fig 1G, 3A and 4C is simulated once, with the union of the outputs its users ask for and the
-# largest replicate count.
+# their canonical parameter set (woundheal.pipeline.grid.run_id), so e.g. the default wound
+# shared by Fig 1G, 3A and 4C is simulated once, with the union of the outputs its users ask for
+# and the largest replicate count.
 #
 # Special sweep keys (not Params fields):
 #   mode: a label from `modes` below (C, PS, M, CS), expanded into its parameters
@@ -18,7 +18,7 @@
 scale: paper
 
 seeds:
-  base: 20240607        # all seeds derive from this (woundheal.pipeline.seed_for)
+  base: 20240607        # all seeds derive from this (woundheal.pipeline.grid.seed_for)
   common: true          # common random numbers: replicate k has the same seed in every grid cell (A46)
 
 batch_size: 5           # replicates of one parameter point simulated in one job (one process)

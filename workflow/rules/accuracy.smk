@@ -4,7 +4,7 @@
 import re
 from pathlib import Path as _Path
 
-from woundheal import accuracy as _acc
+from woundheal.studies import accuracy as _acc
 
 # the working directory's study if it has one (snakemake -d DIR), else the repository's
 _ACC_STUDY = next(str(p) for p in (_Path("config/accuracy.yaml"),
@@ -62,10 +62,10 @@ rule accuracy:
     localrule: True
 
 
-# Scenes (issue 7, woundheal.scenes): what each merged scene of the config costs against
+# Scenes (issue 7, woundheal.studies.scenes): what each merged scene of the config costs against
 # recording everything, and whether the candidate model reductions stay inside their claims'
 # tolerance. Part of the `accuracy` target.
-from woundheal import scenes as _scenes
+from woundheal.studies import scenes as _scenes
 
 _SCENE_RED = {k.replace("/", "_"): k for k in _scenes.MODEL_CANDIDATES}
 
@@ -116,9 +116,9 @@ rule scene_report:
         "../scripts/scene_step.py"
 
 
-# Stability at the extremes (issue 7, woundheal.extremes): every grid corner x k_p = 0 and 1000
+# Stability at the extremes (issue 7, woundheal.studies.extremes): every grid corner x k_p = 0 and 1000
 # run in full at dt and dt/2, and the passive-energy check. Part of the `accuracy` target.
-from woundheal import extremes as _ext
+from woundheal.studies import extremes as _ext
 
 _CORNERS = _ext.jobs()
 

@@ -1,9 +1,9 @@
-# The calibration study (config/calibration.yaml; woundheal.calibration_study; docs/model.md,
+# The calibration study (config/calibration.yaml; woundheal.studies.calibration; docs/model.md,
 # "Readings"): `snakemake -j2 calibrate`. One job per point calibrates f_p (C03) and runs the
 # anchor runs; one job tabulates, draws the landscape and names the chosen point. Not part of `all`.
 from pathlib import Path as _CPath
 
-from woundheal import calibration_study as _cal
+from woundheal.studies import calibration as _cal
 
 _CAL_STUDY = next(str(p) for p in (_CPath("config/calibration.yaml"),
                                    _CPath(workflow.basedir) / "config" / "calibration.yaml") if p.exists())

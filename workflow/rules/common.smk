@@ -1,29 +1,30 @@
 # Configuration checks and the run table, built once at parse time (kept light: a dry run of the
-# paper-scale DAG parses in a few seconds). Everything here is woundheal.pipeline.
+# paper-scale DAG parses in a few seconds). Everything here is woundheal.pipeline (configuration:
+# the config's checks; grid: its figures, points, run ids and seeds).
 import json
 import os
 
 from snakemake.utils import validate
 
-from woundheal import pipeline
+from woundheal.pipeline import configuration, grid
 from woundheal.figures import IMPLEMENTED
 from woundheal.figures.fields import field_sweeps
 
 # first the one-line message (key, value, allowed range or keys); Snakemake's validate prints the
 # whole schema for an unknown key, and fills in the schema's defaults
 try:
-    pipeline.validate_config(config, os.path.join(workflow.basedir, pipeline.SCHEMA))
-except pipeline.ConfigError as e:
+    configuration.validate_config(config, os.path.join(workflow.basedir, configuration.SCHEMA))
+except grid.ConfigError as e:
     raise WorkflowError(f"config: {e}")
 validate(config, schema="../schemas/config.schema.yaml")
 try:
-    pipeline.check_config(config)
-except pipeline.ConfigError as e:
+    configuration.check_config(config)
+except grid.ConfigError as e:
     raise WorkflowError(f"config: {e}")
 
-FIGURES = pipeline.figure_names(config)
-GRIDS = {f: pipeline.expand_grid(config, f) for f in FIGURES}
-RUNS = pipeline.run_table(config)
+FIGURES = grid.figure_names(config)
+GRIDS = {f: grid.expand_grid(config, f) for f in FIGURES}
+RUNS = grid.run_table(config)
 RUN = {r.run_id: r._asdict() for r in RUNS.itertuples(index=False)}
 BATCH = int(config.get("batch_size", 5))
 SEEDS = config["seeds"]
@@ -32,7 +33,7 @@ SERIES_DT = float(config.get("series_dt", 0.6))
 # replicate chunks: one simulation job per (point, chunk); a rule per distinct chunk
 CHUNKS = {}
 for _rid, _row in RUN.items():
-    for _c in pipeline.replicate_chunks(_row["n_replicates"], BATCH):
+    for _c in grid.replicate_chunks(_row["n_replicates"], BATCH):
         CHUNKS.setdefault(_c, []).append(_rid)
 
 

@@ -24,11 +24,11 @@ def report_figures():
 
 rule calibration:
     # C03: an isolated crawling cell with fixed polarity, one run per seed (about 10 s each), as
-    # the pseudo-figure "methods" that the claim checks read (woundheal.calibration)
+    # the pseudo-figure "methods" that the claim checks read (woundheal.studies.calibration)
     output:
         "results/methods/summary.nc",
     params:
-        seeds=[pipeline.seed_for(None, k, SEEDS["base"], SEEDS.get("common", True)) for k in range(3)],
+        seeds=[grid.seed_for(None, k, SEEDS["base"], SEEDS.get("common", True)) for k in range(3)],
         overrides=config.get("defaults", {}),
     log:
         "results/logs/methods/calibration.log",

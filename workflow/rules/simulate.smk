@@ -8,7 +8,7 @@ localrules:
 
 # resource estimates per job from the measured benchmark files (docs/cluster.md); `group:`
 # packs a point's simulations and its summary into one SLURM job (config/profiles/slurm)
-from woundheal import cluster
+from woundheal.pipeline import cluster
 
 
 for (_start, _stop), _ids in CHUNKS.items():
@@ -22,7 +22,7 @@ for (_start, _stop), _ids in CHUNKS.items():
         wildcard_constraints:
             run_id="|".join(_ids),
         params:
-            p=lambda w: pipeline.run_params(RUN[w.run_id]),
+            p=lambda w: grid.run_params(RUN[w.run_id]),
             replicates=list(range(_start, _stop)),
             seed_base=int(SEEDS["base"]),
             common=bool(SEEDS.get("common", True)),

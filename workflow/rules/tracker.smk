@@ -15,7 +15,7 @@ import re
 
 from snakemake.logging import logger as _tlogger
 
-from woundheal import cluster as _tcluster
+from woundheal.pipeline import cluster as _tcluster
 from woundheal.tracker import datasets as _tds
 
 _TRACK_INFO = []

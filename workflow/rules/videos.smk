@@ -1,19 +1,20 @@
 # Videos S1-S6 (config `videos:`, docs/pipeline.md "Videos"): one render job per video from
-# replicate 0 of each panel's run (woundheal.video), a target per video (video_s1 ... video_s6)
-# and `videos` for all. At the paper scale every panel is a run the figures simulate anyway; at
-# a reduced scale a point that a thinned grid dropped (or kept only without geometry) is
-# simulated for the videos alone under results/videos/runs/.
+# replicate 0 of each panel's run (woundheal.pipeline.videos; drawn by woundheal.figures.video), a
+# target per video (video_s1 ... video_s6) and `videos` for all. At the paper scale every panel is
+# a run the figures simulate anyway; at a reduced scale a point that a thinned grid dropped (or
+# kept only without geometry) is simulated for the videos alone under results/videos/runs/.
 import json as _json
 
-from woundheal import video as _video
+from woundheal.figures import video as _video
+from woundheal.pipeline import videos as _videos
 
 try:
-    VIDEO_PANELS = pipeline.check_videos(config, RUNS)
-except pipeline.ConfigError as e:
+    VIDEO_PANELS = _videos.check_videos(config, RUNS)
+except grid.ConfigError as e:
     raise WorkflowError(f"config: {e}")
 VIDEOS = list(VIDEO_PANELS)
-VIDEO_SET = pipeline.video_settings(config)
-VIDEO_RUN = pipeline.video_runs(config, RUNS, VIDEO_PANELS)
+VIDEO_SET = _videos.video_settings(config)
+VIDEO_RUN = _videos.video_runs(config, RUNS, VIDEO_PANELS)
 # the encoder is chosen when the DAG is built: mp4 if an ffmpeg binary is found, else gif
 VIDEO_EXT = _video.video_format(VIDEO_SET["format"])
 
@@ -27,7 +28,7 @@ def video_files():
 
 
 def video_spec(name):
-    """The JSON-safe spec of one video for woundheal.video.render_video_job."""
+    """The JSON-safe spec of one video for woundheal.pipeline.videos.render_video_job."""
     entry = config["videos"][name]
     return dict(VIDEO_SET, title=entry.get("title", name), tractions=bool(entry.get("tractions", True)),
                 columns=entry.get("columns"),
@@ -39,11 +40,11 @@ if VIDEO_RUN:
 
     rule simulate_video_run:
         output:
-            f"{pipeline.VIDEO_RUNS_DIR}/{{run_id}}/rep0.nc",
+            f"{_videos.VIDEO_RUNS_DIR}/{{run_id}}/rep0.nc",
         wildcard_constraints:
             run_id="|".join(VIDEO_RUN),
         params:
-            p=lambda w: pipeline.run_params(VIDEO_RUN[w.run_id]),
+            p=lambda w: grid.run_params(VIDEO_RUN[w.run_id]),
             replicates=[0],
             seed_base=int(SEEDS["base"]),
             common=bool(SEEDS.get("common", True)),

@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: >
   woundheal pipeline configuration (config/config.yaml). The structure is checked here; every
   parameter name and value is then checked against woundheal.Params by
-  woundheal.pipeline.check_config (which names the figure, sweep and key).
+  woundheal.pipeline.configuration.check_config (which names the figure, sweep and key).
 type: object
 additionalProperties: false
 required: [scale, seeds, figures, grids, modes]
@@ -84,7 +84,7 @@ $defs:
   video_panel:
     description: >
       one panel of a video: replicate 0 of a figure sweep's run (sweep + select) or of an
-      explicit parameter point (params); woundheal.pipeline.video_panels resolves it
+      explicit parameter point (params); woundheal.pipeline.videos.video_panels resolves it
     type: object
     additionalProperties: false
     properties:

@@ -1,7 +1,8 @@
-"""Snakemake script: the speed-against-accuracy figure and table (woundheal.accuracy.write_accuracy)."""
+"""Snakemake script: the speed-against-accuracy figure and table
+(woundheal.studies.accuracy.write_accuracy)."""
 import logging
 
-from woundheal.accuracy import load_study, write_accuracy
+from woundheal.studies.accuracy import load_study, write_accuracy
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO)  # noqa: F821
 study = load_study(snakemake.params.study,  # noqa: F821

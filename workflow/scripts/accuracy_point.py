@@ -1,11 +1,12 @@
-"""Snakemake script: simulate one knob value of the accuracy study (woundheal.accuracy.run_knob_value)."""
+"""Snakemake script: simulate one knob value of the accuracy study
+(woundheal.studies.accuracy.run_knob_value)."""
 import logging
 import os
 from pathlib import Path
 
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 
-from woundheal.accuracy import run_knob_value  # noqa: E402
+from woundheal.studies.accuracy import run_knob_value  # noqa: E402
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO)  # noqa: F821
 log = logging.getLogger("accuracy")

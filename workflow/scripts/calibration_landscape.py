@@ -1,8 +1,8 @@
 """Snakemake script: the calibration study's table, landscape and chosen point
-(woundheal.calibration_study.aggregate_study)."""
+(woundheal.studies.calibration.aggregate_study)."""
 import logging
 
-from woundheal.calibration_study import aggregate_study
+from woundheal.studies.calibration import aggregate_study
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO)  # noqa: F821
 chosen = aggregate_study(snakemake.input, snakemake.output.csv, snakemake.output.png,  # noqa: F821

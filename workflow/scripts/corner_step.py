@@ -1,11 +1,11 @@
-"""Snakemake script for the corner rules (woundheal.extremes): one function per rule."""
+"""Snakemake script for the corner rules (woundheal.studies.extremes): one function per rule."""
 import logging
 
-from woundheal import extremes
+from woundheal.studies import extremes
 
 sm = snakemake  # noqa: F821
 logging.basicConfig(filename=sm.log[0], level=logging.INFO)
-log = logging.getLogger("woundheal.extremes").info
+log = logging.getLogger("woundheal.studies.extremes").info
 tissues = "results/tissues"
 if sm.rule == "corner_run":
     extremes.corner_step(sm.config, sm.wildcards.corner, sm.output[0], tissue_cache=tissues, log=log)

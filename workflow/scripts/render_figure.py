@@ -1,7 +1,7 @@
 """Snakemake script: render one figure module to PNG and PDF."""
 import logging
 
-from woundheal.pipeline import render_figure
+from woundheal.pipeline.render import render_figure
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO)  # noqa: F821
 inp = snakemake.input  # noqa: F821

@@ -1,11 +1,11 @@
-"""Snakemake script for the scene rules (woundheal.scenes): one function per rule."""
+"""Snakemake script for the scene rules (woundheal.studies.scenes): one function per rule."""
 import logging
 
-from woundheal import scenes
+from woundheal.studies import scenes
 
 sm = snakemake  # noqa: F821
 logging.basicConfig(filename=sm.log[0], level=logging.INFO)
-log = logging.getLogger("woundheal.scenes").info
+log = logging.getLogger("woundheal.studies.scenes").info
 tissues = "results/tissues"
 if sm.rule == "scene_outputs":
     scenes.outputs_step(sm.config, sm.output[0], tissue_cache=tissues, log=log)

@@ -1,11 +1,11 @@
-"""Snakemake script: simulate the replicates of one parameter point (woundheal.pipeline.run_point)."""
+"""Snakemake script: simulate the replicates of one parameter point (woundheal.pipeline.runs.run_point)."""
 import os
 from pathlib import Path
 
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
-from woundheal.pipeline import run_point  # noqa: E402
+from woundheal.pipeline.runs import run_point  # noqa: E402
 
 # initial tissues are cached beside the runs (results/tissues), inside the working directory:
 # on a cluster without a shared file system a miss just rebuilds the tissue
