@@ -1,12 +1,13 @@
 """Shared fixtures: small tissues built in code (three cells, a 20-cell patch, a patch with a
-hole), and the path to ../shared (data and anchors)."""
+hole), the path to ../shared (data and anchors), the repository's pipeline config (as is and at
+the quick scale) and a tiny Snakemake run of Fig 1."""
 import os
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from woundheal.tissue import hexagonal_patch
+from woundheal.model.tissue import hexagonal_patch
 
 REPO = Path(__file__).resolve().parents[1]
 SHARED = Path(os.environ.get("WOUNDHEAL_SHARED", REPO.parent / "shared"))
@@ -17,7 +18,7 @@ def three_cells():
     """Three hexagons meeting at one vertex (a 3-valent junction)."""
     st = hexagonal_patch(2, 2, jitter=0.3, rng=np.random.default_rng(1))
     keep = [0, 1, 2]
-    from woundheal.tissue import _remove_cells
+    from woundheal.model.tissue import _remove_cells
 
     m = np.zeros(st.n_cells, bool)
     m[keep] = True
@@ -34,3 +35,28 @@ def patch20():
 def holed_patch():
     """A jittered 8 x 8 patch with the central cells removed (one wound loop)."""
     return hexagonal_patch(8, 8, jitter=0.4, rng=np.random.default_rng(3), hole=(38.0, 33.0, 9.0))
+
+
+@pytest.fixture(scope="session")
+def config():
+    """The repository's pipeline config (config/config.yaml), checked."""
+    from woundheal.pipeline.configuration import load_config
+
+    return load_config(REPO / "config" / "config.yaml")
+
+
+@pytest.fixture(scope="session")
+def quick(config):
+    """The repository config at the quick scale (the figure tests' grids)."""
+    return dict(config, scale="quick")
+
+
+@pytest.fixture(scope="session")
+def tiny_run(tmp_path_factory):
+    """`snakemake -j2 --config scale=tiny fig1` in a fresh directory (3 runs of 3 simulated min),
+    shared by the end-to-end (with its report), fields and notebook tests."""
+    from pipeline.conftest import snakemake, workdir_with_config  # tests/pipeline/conftest.py
+
+    wd = workdir_with_config(tmp_path_factory.mktemp("tiny"))
+    r = snakemake(wd, "-j2", "--scheduler", "greedy", "--config", "scale=tiny", "--", "fig1")
+    return wd, r

@@ -12,11 +12,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import woundheal.simulation
-from woundheal.atomic import output_problem
+import woundheal.model.simulation
+from woundheal.io.atomic import output_problem
 from woundheal.cli import main
 
-_REAL_SIMULATE = woundheal.simulation.simulate  # before no_compute replaces it
+_REAL_SIMULATE = woundheal.model.simulation.simulate  # before no_compute replaces it
 
 
 @pytest.fixture(autouse=True)
@@ -26,7 +26,7 @@ def no_compute(monkeypatch):
         raise AssertionError("computation started despite bad input")
 
     import woundheal.observables.summary as summary
-    import woundheal.simulation as simulation
+    import woundheal.model.simulation as simulation
 
     monkeypatch.setattr(simulation, "simulate", refuse)
     monkeypatch.setattr(summary, "summarize", refuse)
@@ -176,7 +176,7 @@ def test_observe_out_checked_before_reading(case, tmp_path, unwritable_dir, caps
 def test_a_good_run_still_runs(tmp_path, monkeypatch, capsys):
     """The checks pass a good command: a tiny run into missing folders, one stdout line, the
     trajectory under its name and no temporary left (atomic write)."""
-    monkeypatch.setattr(woundheal.simulation, "simulate", _REAL_SIMULATE)  # undo no_compute
+    monkeypatch.setattr(woundheal.model.simulation, "simulate", _REAL_SIMULATE)  # undo no_compute
     out = tmp_path / "new" / "run.nc"
     assert main(["run", "--set", "N=20", "--set", "R=6", "--set", "t_max=0.5", "--set", "relax_time=0",
                  "--quiet", "--out", str(out)]) == 0

@@ -21,6 +21,6 @@ def test_calibration_claims_are_marked_in_csv_and_html():
 
 
 def test_the_study_scores_only_the_calibration_claims():
-    from woundheal import calibration_study
+    from woundheal.studies import calibration as calibration_study
 
     assert calibration_study.ANCHORS == CALIBRATION_CLAIMS == ("C01", "C02", "C03", "C05", "C24", "C25")

@@ -161,7 +161,7 @@ def test_report_files(tmp_path, flipped_rows):
 
 
 def test_build_report_reads_what_exists(tmp_path):
-    from woundheal.pipeline import write_summary
+    from woundheal.io.netcdf import write_summary
 
     res = tmp_path / "results"
     write_summary({"G": make_sweep("fig1", "G", {"k_p": [0.0, 4.0, 1000.0]}, n_rep=10, seed=1)},

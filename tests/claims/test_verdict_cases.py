@@ -421,7 +421,7 @@ def test_impossible_verdicts(worlds, cid, v):
 def test_c12_fails_when_the_default_tension_is_not_300(monkeypatch):
     import types
 
-    import woundheal.params as params
+    import woundheal.model.params as params
 
     monkeypatch.setattr(params, "Params", lambda: types.SimpleNamespace(gamma_ps=200.0))
     r = claims.evaluate_one("C12", {})
@@ -431,7 +431,7 @@ def test_c12_fails_when_the_default_tension_is_not_300(monkeypatch):
 def test_c39_fails_with_the_printed_slip_sign(monkeypatch):
     """The formula as printed (both exponents negative, spec A21): the lifetime only rises, so there
     is no maximum at f* = 3.881 uN."""
-    import woundheal.adhesion as adhesion
+    import woundheal.model.adhesion as adhesion
 
     real = adhesion.catch_bond_koff
     monkeypatch.setattr(adhesion, "catch_bond_koff", lambda f, k0, k1, f0, f1, printed: real(f, k0, k1, f0, f1, True))

@@ -1,10 +1,10 @@
-"""The resource requests of workflow jobs (woundheal.cluster) cover what the benchmark files
+"""The resource requests of workflow jobs (woundheal.pipeline.cluster) cover what the benchmark files
 measured (docs/cluster.md), grow with what drives the cost, and double on a retry. No SLURM."""
 import json
 
 import pytest
 
-from woundheal import cluster
+from woundheal.pipeline import cluster
 
 # measured paper-scale jobs (results/benchmarks, 5 replicates of censored 6,000-step runs):
 # scene, N, CPU s of the simulation job, its max_rss MB, summary max_rss MB (None: not measured)

@@ -15,7 +15,9 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from woundheal import pipeline
+from woundheal.io.netcdf import read_summary
+from woundheal.pipeline.configuration import load_config
+from woundheal.pipeline.grid import run_table
 
 from .conftest import (GRID_TARGET, GROUP_POINTS, PROFILE, TEST_FLAGS, kill_group, make_workdir,
                        snakemake, snakemake_cmd, snakemake_env, squeue, tail)
@@ -36,7 +38,7 @@ def slurm_args(points=GROUP_POINTS, targets=(GRID_TARGET,)):
 def assert_same_summary(a: Path, b: Path):
     """Every group of two figure summaries: same variables, coordinates and values (bitwise,
     NaN == NaN)."""
-    sa, sb = pipeline.read_summary(a), pipeline.read_summary(b)
+    sa, sb = read_summary(a), read_summary(b)
     assert set(sa) == set(sb)
     for g in sa:
         da, db = sa[g], sb[g]
@@ -66,8 +68,8 @@ def trajectories(wd: Path) -> dict[Path, tuple[int, int]]:
 
 
 def expected_runs(wd: Path) -> list[Path]:
-    cfg = pipeline.load_config(wd / "config" / "config.yaml")
-    rt = pipeline.run_table(cfg, [GRID_TARGET])
+    cfg = load_config(wd / "config" / "config.yaml")
+    rt = run_table(cfg, [GRID_TARGET])
     return [wd / "results" / "runs" / r.run_id / f"rep{k}.nc"
             for r in rt.itertuples() for k in range(r.n_replicates)]
 

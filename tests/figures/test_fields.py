@@ -5,14 +5,14 @@ import pytest
 import xarray as xr
 
 from woundheal import observables as obs
-from woundheal import pipeline
+from woundheal.io.netcdf import read_summary
 from woundheal.figures import fields as F
 
 pytestmark = pytest.mark.slow
 
 
 def _cf_runs(wd):
-    s = pipeline.read_summary(wd / "results" / "fig1" / "summary.nc")
+    s = read_summary(wd / "results" / "fig1" / "summary.nc")
     rid = str(s["CF"].attrs.get("run_id", "")) or None
     runs = sorted((wd / "results" / "runs").glob("*/rep0.nc"))
     for r in runs:

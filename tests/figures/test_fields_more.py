@@ -9,7 +9,8 @@ import pytest
 import xarray as xr
 
 from woundheal import observables as obs
-from woundheal import pipeline
+from woundheal.pipeline.render import render_figure
+from woundheal.pipeline.runs import failed_run
 from woundheal.figures import fields as F
 
 pytestmark = pytest.mark.slow
@@ -30,7 +31,7 @@ SCENES = {
 def trajs(tmp_path_factory):
     """{scene: path} of the tiny trajectories, plus "failed": the record of a failed run."""
     from woundheal import Params, simulate
-    from woundheal.tissue import TissueError
+    from woundheal.model.tissue import TissueError
 
     d = tmp_path_factory.mktemp("fields_more")
     out = {}
@@ -40,7 +41,7 @@ def trajs(tmp_path_factory):
         simulate(p, seed=1).to_netcdf(out[name])
     p = Params(**BASE)
     out["failed"] = d / "failed.nc"
-    pipeline.failed_run(p, 1, "rfailed", 0, TissueError("no annulus")).to_netcdf(out["failed"])
+    failed_run(p, 1, "rfailed", 0, TissueError("no annulus")).to_netcdf(out["failed"])
     return out
 
 
@@ -244,7 +245,7 @@ def test_figure_fields_and_render(trajs, tmp_path, config, figure):
     F.write_fields(fl, tmp_path / "fields.nc")
     back = F.read_fields(tmp_path / "fields.nc")
     summ = synthetic_summary(dict(config, scale="quick"), figure)
-    fig = pipeline.render_figure(figure, summ, tmp_path / f"{figure}.png", dpi=50, fields=back)
+    fig = render_figure(figure, summ, tmp_path / f"{figure}.png", dpi=50, fields=back)
     assert (tmp_path / f"{figure}.png").stat().st_size > 5_000
     # drawn from real trajectories: no "nan" on the canvas, every mark keyed (issue 18, item 5)
     from .test_figure_texts import assert_marks_keyed, nan_texts
@@ -274,7 +275,7 @@ def test_new_figures_without_fields_say_so(config, tmp_path, figure):
     from .test_figures import placeholders
 
     summ = synthetic_summary(dict(config, scale="quick"), figure, with_values=False)
-    fig = pipeline.render_figure(figure, summ, tmp_path / "x.png", dpi=40, fields={})
+    fig = render_figure(figure, summ, tmp_path / "x.png", dpi=40, fields={})
     # the trajectory panels say which fields are missing (not an empty or crashed panel)
     sweep = FIGURE_POINTS[figure][0]
     texts = placeholders(fig)

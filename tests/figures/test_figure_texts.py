@@ -14,7 +14,8 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 import xarray as xr  # noqa: E402
 
-from woundheal import figures, pipeline  # noqa: E402
+from woundheal import figures  # noqa: E402
+from woundheal.pipeline.render import render_figure
 from woundheal.figures import _common as C  # noqa: E402
 from woundheal.figures import fields as F  # noqa: E402
 
@@ -206,7 +207,7 @@ def test_no_nan_in_any_rendered_figure(quick, figure, tmp_path):
     for name, summ in (("values", synthetic_summary(quick, figure)),
                        ("degenerate", degenerate_summary(quick, figure)),
                        ("empty", synthetic_summary(quick, figure, with_values=False))):
-        fig = pipeline.render_figure(figure, summ, tmp_path / f"{name}.png", dpi=40)
+        fig = render_figure(figure, summ, tmp_path / f"{name}.png", dpi=40)
         assert not nan_texts(fig), (name, nan_texts(fig))
         assert_marks_keyed(fig)
         plt.close(fig)
@@ -216,7 +217,7 @@ def test_no_nan_in_any_rendered_figure(quick, figure, tmp_path):
 def test_all_censored_closure_panels_say_so(quick, figure, tmp_path):
     """Every closure-time panel of a summary whose runs were all censored is the sentence
     "all n runs censored at t_max = 10 min ..."."""
-    fig = pipeline.render_figure(figure, degenerate_summary(quick, figure), tmp_path / "x.png", dpi=40)
+    fig = render_figure(figure, degenerate_summary(quick, figure), tmp_path / "x.png", dpi=40)
     said = [s.replace("\n", " ") for s in sentences(fig)]
     assert any("censored at t_max = 10 min" in s for s in said), said
     plt.close(fig)
@@ -228,7 +229,7 @@ def test_fig3_c_keys_the_significance_stars(quick, tmp_path):
     # closure time rising with E_s at PS: a significant positive r
     es = ab["E_s"].broadcast_like(ab[C.TC])
     ab[C.TC] = ab[C.TC].where(ab["k_p"] != 1000.0, 10 * es + ab[C.TC] * 0.01)
-    fig = pipeline.render_figure("fig3", summ, tmp_path / "x.png", dpi=40)
+    fig = render_figure("fig3", summ, tmp_path / "x.png", dpi=40)
     ax = [a for a in fig.axes if any(t.get_text() == "C" for t in a.texts)][0]
     assert any(t.get_text().startswith("***") for t in ax.texts)
     keys = legend_texts(ax)
@@ -238,10 +239,10 @@ def test_fig3_c_keys_the_significance_stars(quick, tmp_path):
 
 
 def test_fig3_c_says_why_r_is_undefined(quick, tmp_path):
-    fig = pipeline.render_figure("fig3", degenerate_summary(quick, "fig3"), tmp_path / "x.png", dpi=40)
+    fig = render_figure("fig3", degenerate_summary(quick, "fig3"), tmp_path / "x.png", dpi=40)
     said = " ".join(s.replace("\n", " ") for s in sentences(fig))
     assert "r undefined, only 2 runs, too few for a correlation" in said      # 2 E_s x 1 replicate
-    fig = pipeline.render_figure("fig3", degenerate_summary(quick, "fig3", reps=3), tmp_path / "x.png",
+    fig = render_figure("fig3", degenerate_summary(quick, "fig3", reps=3), tmp_path / "x.png",
                                  dpi=40)
     said = " ".join(s.replace("\n", " ") for s in sentences(fig))
     assert "r undefined, no spread in t_c: all 6 runs censored at t_max = 10 min" in said
@@ -250,12 +251,12 @@ def test_fig3_c_says_why_r_is_undefined(quick, tmp_path):
 
 
 def test_s11_title_in_words(quick, tmp_path):
-    fig = pipeline.render_figure("s11", degenerate_summary(quick, "s11"), tmp_path / "x.png", dpi=40)
+    fig = render_figure("s11", degenerate_summary(quick, "s11"), tmp_path / "x.png", dpi=40)
     title = fig.axes[0].get_title()
     assert title.startswith(r"Spearman $\rho$ undefined: all") and "censored at t_max = 10 min" in title
     assert any("hollow: censored" in k for k in legend_texts(fig.axes[0]))
     plt.close(fig)
-    fig = pipeline.render_figure("s11", distinct_runs(synthetic_summary(quick, "s11")), tmp_path / "y.png",
+    fig = render_figure("s11", distinct_runs(synthetic_summary(quick, "s11")), tmp_path / "y.png",
                                  dpi=40)
     assert re.match(r"Spearman \$\\rho\$ = -?\d\.\d\d \(p = ", fig.axes[0].get_title())
     plt.close(fig)

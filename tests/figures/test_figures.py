@@ -4,7 +4,11 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from woundheal import figures, pipeline
+from woundheal import figures
+from woundheal.io.netcdf import read_summary, write_summary
+from woundheal.pipeline.grid import sweeps_of
+from woundheal.pipeline.render import render_figure
+from woundheal.pipeline.summaries import SERIES, _coerce_dim
 
 SCALARS = ("closure_time_capped", "mean_strain_energy", "guidance", "t1_rate", "mu_eff",
            "mean_traction_magnitude")
@@ -13,8 +17,8 @@ SCALARS = ("closure_time_capped", "mean_strain_energy", "guidance", "t1_rate", "
 def synthetic_summary(config, figure, reps=3, seed=0, with_values=True):
     rng = np.random.default_rng(seed)
     out = {}
-    for name, sw in pipeline.sweeps_of(config, figure).items():
-        coords = {d: pipeline._coerce_dim(v) for d, v in sw["grid"].items()}
+    for name, sw in sweeps_of(config, figure).items():
+        coords = {d: _coerce_dim(v) for d, v in sw["grid"].items()}
         coords["replicate"] = np.arange(reps)
         shape = tuple(len(v) for v in coords.values())
         dims = list(coords)
@@ -25,7 +29,7 @@ def synthetic_summary(config, figure, reps=3, seed=0, with_values=True):
                 data[v] = (dims, rng.uniform(20, 80, shape))
             data["censored"] = (dims, (rng.random(shape) < 0.05).astype(int))
             decay = np.exp(-t[None, :] / rng.uniform(10, 30, (int(np.prod(shape)), 1)))
-            for v in pipeline.SERIES:
+            for v in SERIES:
                 data[v] = (dims + ["t"], decay.reshape(shape + (t.size,)))
         else:
             data["closure_time"] = (dims, np.full(shape, np.nan))
@@ -37,11 +41,11 @@ def synthetic_summary(config, figure, reps=3, seed=0, with_values=True):
 @pytest.mark.parametrize("figure", figures.IMPLEMENTED)
 def test_figure_renders(quick, figure, tmp_path):
     summ = synthetic_summary(quick, figure)
-    pipeline.write_summary(summ, tmp_path / "summary.nc")
-    back = pipeline.read_summary(tmp_path / "summary.nc")
+    write_summary(summ, tmp_path / "summary.nc")
+    back = read_summary(tmp_path / "summary.nc")
     assert set(back) == set(summ)
     pdf = tmp_path / f"{figure}.pdf" if figure == "fig3" else None
-    pipeline.render_figure(figure, back, tmp_path / f"{figure}.png", pdf, dpi=60)
+    render_figure(figure, back, tmp_path / f"{figure}.png", pdf, dpi=60)
     assert (tmp_path / f"{figure}.png").stat().st_size > 5_000
     if pdf:
         assert pdf.stat().st_size > 1_000
@@ -56,7 +60,7 @@ def placeholders(fig) -> list[str]:
 
 def test_paper_scale_heat_maps_render(config, tmp_path):
     """Fig 4 C-E at the paper's grid: three heat maps of 7 p0 x 8 k_p cells (P0S x KP), drawn."""
-    fig = pipeline.render_figure("fig4", synthetic_summary(config, "fig4"), tmp_path / "fig4.png", dpi=60)
+    fig = render_figure("fig4", synthetic_summary(config, "fig4"), tmp_path / "fig4.png", dpi=60)
     shapes = [im.get_array().shape for ax in fig.axes for im in ax.images]
     assert shapes == [(7, 8)] * 3
     assert (tmp_path / "fig4.png").stat().st_size > 5_000
@@ -74,7 +78,7 @@ def test_figure_without_observables_draws_placeholders(quick, figure, tmp_path):
     """Every panel without data is a "not available" placeholder that says why (no crash, no
     empty axes drawn as if they were data)."""
     summ = synthetic_summary(quick, figure, with_values=False)
-    fig = pipeline.render_figure(figure, summ, tmp_path / "x.png", dpi=40)
+    fig = render_figure(figure, summ, tmp_path / "x.png", dpi=40)
     texts = placeholders(fig)
     assert texts, "no placeholder drawn"
     assert all("not available:" in t and t.split("not available:", 1)[1].strip() for t in texts), texts

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from woundheal import Params
-from woundheal.calibration import single_cell_speed
+from woundheal.model.calibration import single_cell_speed
 
 
 @pytest.mark.slow
@@ -26,8 +26,8 @@ def test_paper_f_p_is_below_the_calibration_window():
 
 def test_calibration_summary_is_the_methods_pseudo_figure_c03_reads(tmp_path):
     from woundheal import claims
-    from woundheal.calibration import calibration_summary
-    from woundheal.pipeline import read_summary
+    from woundheal.studies.calibration import calibration_summary
+    from woundheal.io.netcdf import read_summary
 
     out = tmp_path / "methods" / "summary.nc"
     calibration_summary([11, 12], duration_min=20.0, out=out)

@@ -4,11 +4,11 @@ import math
 import numpy as np
 import pytest
 
-from woundheal import topology
-from woundheal.energy import (cell_energy, cell_forces, purse_string_energy, purse_string_forces,
+from woundheal.model import topology
+from woundheal.model.energy import (cell_energy, cell_forces, purse_string_energy, purse_string_forces,
                               tissue_energy)
-from woundheal.motility import PS, purse_string_edges
-from woundheal.substrate import lattice_springs, make_lattice, spring_energy, spring_forces
+from woundheal.model.motility import PS, purse_string_edges
+from woundheal.model.substrate import lattice_springs, make_lattice, spring_energy, spring_forces
 
 K, A0, GAMMA, P0 = 0.2, 100.0, 20.0, 36.0
 gamma = -2 * GAMMA * P0

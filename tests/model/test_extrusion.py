@@ -5,10 +5,10 @@ a run that never hits the threshold is unchanged."""
 import numpy as np
 import pytest
 
-from woundheal import topology
-from woundheal.geometry import cell_geometry
-from woundheal.mesh import _check_topology
-from woundheal.simulation import Simulation
+from woundheal.model import topology
+from woundheal.model.geometry import cell_geometry
+from woundheal.model.mesh import _check_topology
+from woundheal.model.simulation import Simulation
 
 
 def _outer_cells(st, bs):
@@ -60,7 +60,7 @@ def test_extrusion_off_is_bit_identical_when_no_cell_collapses():
 
 
 def test_absorbing_cells_keeps_the_mesh_the_wound_and_the_area(holed_patch):
-    from woundheal.mesh import check_mesh
+    from woundheal.model.mesh import check_mesh
 
     st = holed_patch
     bs = topology.boundary(st)
@@ -120,7 +120,7 @@ def test_absorption_that_would_retrace_the_loops_at_a_pinch_is_undone():
     """A hole touching the outer boundary at one vertex (a pinch): absorbing the square moves a
     boundary edge to another cell, and the loops traced through the pinch change (the wound
     would vanish), so the absorption is undone and the mesh is as before."""
-    from woundheal.state import SimState
+    from woundheal.model.state import SimState
 
     P = {"p0": (0, 0), "p1": (2, 0), "p2": (2, 2), "p3": (0, 2), "u": (1, 2.5), "w": (2.5, 3),
          "t": (-1, 3), "s": (-1, 0), "r1": (4, 0), "r2": (4, 2)}
@@ -143,7 +143,7 @@ def test_an_inverted_cell_is_reported_not_removed():
     extruded or absorbed; the next force evaluation stops the run naming the step, the cell,
     its area and the advice."""
     from woundheal import Params
-    from woundheal.simulation import SimulationError
+    from woundheal.model.simulation import SimulationError
 
     sim = Simulation(Params(N=40, R=5.0, relax_time=2.0, t_max=1.0), seed=1)
     st = sim.st

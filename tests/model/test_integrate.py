@@ -5,7 +5,7 @@ import pytest
 
 import woundheal
 from woundheal import Params
-from woundheal.integrate import rigid_bond_step
+from woundheal.model.integrate import rigid_bond_step
 
 
 def test_rigid_bond_keeps_rod_length_and_balances_forces():
@@ -54,7 +54,7 @@ def test_rigid_bonds_match_explicit_substeps_at_the_calibrated_reading():
 def test_quasistatic_substrate_is_in_equilibrium_where_unbound():
     """With no node friction, the spring force on every free node without bonds vanishes after
     each step (the implicit solve), while bound nodes carry their vertices' loads."""
-    from woundheal.simulation import Simulation
+    from woundheal.model.simulation import Simulation
 
     sim = Simulation(Params(substrate="quasistatic"), seed=2)  # the calibrated reading
     for _ in range(2):

@@ -47,7 +47,7 @@ def test_set_strings_are_coerced():
 
 
 def test_named_f_p_values():
-    from woundheal.params import F_P_CALIBRATE
+    from woundheal.model.params import F_P_CALIBRATE
 
     assert load_params(None, ["f_p=calibrated"]).f_p == F_P_CALIBRATE
     assert load_params(None, ["f_p=paper"]).f_p == 2.0

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from woundheal import Params
-from woundheal.params import F_P_CALIBRATE, READINGS, ParamError
+from woundheal.model.params import F_P_CALIBRATE, READINGS, ParamError
 
 
 def test_literal_reading_is_table_1():
@@ -69,7 +69,7 @@ def test_mobility_run_matches_the_rescaled_run():
 
 
 def test_stability_check_knows_the_mobility():
-    from woundheal.simulation import Simulation, SimulationError
+    from woundheal.model.simulation import Simulation, SimulationError
 
     with pytest.raises(SimulationError, match="mobility = 500"):
         Simulation(Params(reading="literal", mobility=500.0, f_p=2.0), seed=0)
@@ -80,8 +80,8 @@ def test_no_gap_junction_rule_blocks_t1s_into_the_edge():
     """The authors' Evolver rule: no T1 of a junction with exactly one vertex on the wound, so no
     insertion of a cell into the edge; with every boundary T1 allowed a purse-string edge
     flickers through insertions."""
-    from woundheal.simulation import Simulation
-    from woundheal.topology import T1_WOUND_INSERTION
+    from woundheal.model.simulation import Simulation
+    from woundheal.model.topology import T1_WOUND_INSERTION
 
     kinds = {}
     for rule in ("all", "no_gap_junction"):
@@ -90,7 +90,7 @@ def test_no_gap_junction_rule_blocks_t1s_into_the_edge():
         sim = Simulation(Params(k_p=1000.0, t_max=60.0, wound_t1=rule), seed=1)
         sim.run()
         kinds[rule] = [e[1] for e in sim.t1_events]
-    from woundheal.topology import T1_WOUND_REMOVAL
+    from woundheal.model.topology import T1_WOUND_REMOVAL
 
     assert kinds["all"].count(T1_WOUND_INSERTION) >= 5
     assert kinds["no_gap_junction"].count(T1_WOUND_INSERTION) == 0
@@ -98,7 +98,7 @@ def test_no_gap_junction_rule_blocks_t1s_into_the_edge():
 
 
 def test_f_p_calibration_is_cached_by_its_inputs(tmp_path, monkeypatch):
-    from woundheal import calibration
+    from woundheal.model import calibration
 
     monkeypatch.setenv("WOUNDHEAL_CACHE", str(tmp_path))
     monkeypatch.setattr(calibration, "_shipped_table", lambda: {})
@@ -122,8 +122,8 @@ def test_f_p_calibration_is_cached_by_its_inputs(tmp_path, monkeypatch):
 
 def test_default_reading_ships_its_calibration():
     """A fresh clone runs the default without calibrating first: its f_p is in the shipped table
-    (regenerate with `python -m woundheal.calibration_study --ship` after changing READINGS)."""
-    from woundheal import calibration
+    (regenerate with `python -m woundheal.studies.calibration ship` after changing READINGS)."""
+    from woundheal.model import calibration
 
     table = calibration._shipped_table()
     for reading in ("calibrated",):
@@ -133,8 +133,8 @@ def test_default_reading_ships_its_calibration():
 
 
 def test_robust_calibration_counts_an_unstable_run_as_too_fast(monkeypatch):
-    from woundheal import calibration
-    from woundheal.simulation import SimulationError
+    from woundheal.model import calibration
+    from woundheal.model.simulation import SimulationError
 
     def fake_speed(params, seed, duration_min):
         if params.f_p > 6.0:

@@ -2,7 +2,7 @@
 import numpy as np
 from scipy import stats
 
-from woundheal.rng import normals, uniforms
+from woundheal.model.rng import normals, uniforms
 
 
 def test_uniform_and_normal_distributions():

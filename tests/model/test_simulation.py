@@ -8,8 +8,8 @@ import xarray as xr
 
 import woundheal
 from woundheal import Params
-from woundheal.simulation import Simulation, SimulationError
-from woundheal.trajectory import read, write
+from woundheal.model.simulation import Simulation, SimulationError
+from woundheal.model.trajectory import read, write
 
 
 @pytest.fixture(scope="module")

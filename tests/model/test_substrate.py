@@ -2,7 +2,7 @@
 import numpy as np
 from hypothesis import given, settings, strategies as st
 
-from woundheal.substrate import (build_node_grid, lattice_springs, make_lattice, nearest_node,
+from woundheal.model.substrate import (build_node_grid, lattice_springs, make_lattice, nearest_node,
                                  nearest_node_lattice)
 
 

@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from woundheal import tissue, topology
-from woundheal.params import Params
-from woundheal.simulation import simulate
-from woundheal.tissue_cache import TISSUE_FIELDS, cached_wounded_tissue, tissue_key
+from woundheal.model import tissue, topology
+from woundheal.model.params import Params
+from woundheal.model.simulation import simulate
+from woundheal.model.tissue_cache import TISSUE_FIELDS, cached_wounded_tissue, tissue_key
 
 SMALL = dict(N=30, R=5.0, t_max=1.0)
 
@@ -101,7 +101,7 @@ def test_key_covers_every_parameter_the_builder_reads(monkeypatch):
 def test_a_wound_that_breaks_the_rim_takes_the_next_voronoi_draw():
     """N = 50, R = 15 um, seed 1: the first draw's wound breaks through the thin rim (no hole
     left); the builder takes the next draw of the same stream, deterministically."""
-    from woundheal.tissue import make_wounded_tissue
+    from woundheal.model.tissue import make_wounded_tissue
 
     p = Params(N=50, reading="literal")   # the draw measured at the literal reading's L_max = 1.5 um
     st, diag = make_wounded_tissue(p, np.random.default_rng([1, 0]), p.internal())

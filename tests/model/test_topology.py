@@ -5,9 +5,9 @@ import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st_
 
-from woundheal import topology
-from woundheal.mesh import check_mesh
-from woundheal.tissue import hexagonal_patch
+from woundheal.model import topology
+from woundheal.model.mesh import check_mesh
+from woundheal.model.tissue import hexagonal_patch
 
 K, A0, GAMMA, P0 = 0.2, 100.0, 20.0, 36.0
 
@@ -60,7 +60,7 @@ def test_t1_keeps_only_energy_lowering_flips(k):
     """Shortening a junction by hand enlarges the two cells at its ends, so flipping it raises
     the energy: the T1 is rejected and nothing changes. Forcing that flip and then testing the
     new (equally short) junction must flip it back, lowering the energy to the original."""
-    from woundheal.energy import cell_energy
+    from woundheal.model.energy import cell_energy
 
     gamma = -2 * GAMMA * P0
     mode = np.zeros(16, np.int8)

@@ -1,12 +1,12 @@
-"""The grid traction method (woundheal.traction) against closed forms."""
+"""The grid traction method (woundheal.model.traction) against closed forms."""
 import math
 
 import numpy as np
 import pytest
 import scipy.sparse.linalg as spla
 
-from woundheal import traction as TR
-from woundheal.substrate import boundary_nodes, lattice_springs, linear_stiffness, make_lattice
+from woundheal.model import traction as TR
+from woundheal.model.substrate import boundary_nodes, lattice_springs, linear_stiffness, make_lattice
 
 E_S, NU, H_S = 4.0, 1.0 / 3.0, 5.0
 A_DEF = math.sqrt(2.0 / (math.sqrt(3.0) * 0.6))

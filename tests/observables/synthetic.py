@@ -16,8 +16,8 @@ import numpy as np
 import xarray as xr
 
 import woundheal
-from woundheal import traction
-from woundheal.substrate import boundary_nodes, lattice_springs, make_lattice
+from woundheal.model import traction
+from woundheal.model.substrate import boundary_nodes, lattice_springs, make_lattice
 
 
 def gaussian_radial(amp=0.5, width=12.0, tc_min=60.0):

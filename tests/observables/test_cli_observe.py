@@ -12,7 +12,7 @@ import xarray as xr
 import woundheal.observables as O
 from woundheal.cli import main
 from woundheal.observables.cli import ACCUMULATORS, HEADLINE
-from woundheal.params import FIELD_INFO
+from woundheal.model.params import FIELD_INFO
 
 
 @pytest.fixture(scope="module")

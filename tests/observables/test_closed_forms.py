@@ -21,9 +21,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import woundheal.observables as O
-from woundheal import traction as TR
+from woundheal.model import traction as TR
 from woundheal.observables.kinematics import guidance_from_arrays, signed_angle
-from woundheal.substrate import boundary_nodes, lattice_springs, linear_stiffness
+from woundheal.model.substrate import boundary_nodes, lattice_springs, linear_stiffness
 from synthetic import analytic_closure_time, make_gas_trajectory, make_trajectory
 
 PA = 1e3  # Pa per kPa

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import woundheal.observables as O
-from woundheal import traction as TR
+from woundheal.model import traction as TR
 
 
 def analytic_Tr(r, t_min, tc_min, law="paper", E_s=4.0, nu=1 / 3, h_s=5.0, amp=0.5, w=12.0):

@@ -1,12 +1,11 @@
-"""Fixtures of the pipeline tests: the repository's config, a tiny Snakemake run in a temporary
-directory (shared by the end-to-end, report and notebook tests)."""
+"""Helpers of the workflow tests: Snakemake on the repository's Snakefile in a temporary working
+directory (the session fixtures built on them, ``config``, ``quick`` and ``tiny_run``, are in
+tests/conftest.py, shared with the figure tests)."""
 import os
 import shutil
 import subprocess
 import sys
 from pathlib import Path
-
-import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 SNAKEFILE = ROOT / "Snakefile"
@@ -28,24 +27,3 @@ def workdir_with_config(path, extra: str | None = None) -> Path:
     if extra:
         (path / "extra.yaml").write_text(extra)
     return path
-
-
-@pytest.fixture(scope="session")
-def config():
-    from woundheal import pipeline
-
-    return pipeline.load_config(ROOT / "config" / "config.yaml")
-
-
-@pytest.fixture(scope="session")
-def quick(config):
-    """The repository config at the quick scale (the figure tests' grids)."""
-    return dict(config, scale="quick")
-
-
-@pytest.fixture(scope="session")
-def tiny_run(tmp_path_factory):
-    """`snakemake -j2 --config scale=tiny fig1` in a fresh directory (3 runs of 3 simulated min)."""
-    wd = workdir_with_config(tmp_path_factory.mktemp("tiny"))
-    r = snakemake(wd, "-j2", "--scheduler", "greedy", "--config", "scale=tiny", "--", "fig1")
-    return wd, r

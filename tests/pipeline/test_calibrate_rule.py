@@ -5,7 +5,7 @@ import json
 import pandas as pd
 import pytest
 
-from woundheal.calibration_study import ANCHORS
+from woundheal.studies.calibration import ANCHORS
 
 from .conftest import snakemake, workdir_with_config
 

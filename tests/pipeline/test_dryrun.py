@@ -1,7 +1,7 @@
 """`snakemake -n` of the full paper-scale DAG lists the runs the run table expects."""
 import re
 
-from woundheal import pipeline
+from woundheal.pipeline.grid import figure_names, run_table
 
 from .conftest import snakemake, workdir_with_config
 
@@ -31,14 +31,14 @@ def test_paper_dag_dry_run(tmp_path, config):
     wd = workdir_with_config(tmp_path)
     r = snakemake(wd, "-n", timeout=600)
     stats = job_stats(r.stdout)
-    table = pipeline.run_table(config)
+    table = run_table(config)
     n_runs = runs_in(stats)
     print(f"\nsnakemake -n (paper scale): {stats.get('total')} jobs, {n_runs} simulation runs in "
           f"{sum(c for k, c in stats.items() if k.startswith('simulate_'))} simulation jobs, "
           f"{stats.get('summarize_point')} point summaries")
     assert n_runs == table.n_replicates.sum() == 1650
     assert stats["summarize_point"] == len(table)
-    assert stats["summarize_figure"] == len(pipeline.figure_names(config))
+    assert stats["summarize_figure"] == len(figure_names(config))
     assert "all" in stats and "run_index" in stats
 
 

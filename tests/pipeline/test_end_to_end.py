@@ -3,7 +3,8 @@ temporary directory: runs, summaries, figure, report, and a second invocation wi
 import pytest
 import xarray as xr
 
-from woundheal import pipeline
+from woundheal.io.netcdf import read_summary
+from woundheal.pipeline.grid import seed_for
 
 from .conftest import snakemake
 
@@ -21,8 +22,8 @@ def test_tiny_fig1(tiny_run):
     assert len(list(res.glob("logs/simulate/*.log"))) == 5
     with xr.open_dataset(runs[0]) as ds:
         assert ds.attrs["run_id"] == runs[0].parent.name
-        assert int(ds.attrs["seed"]) == pipeline.seed_for({}, 0)
-    s = pipeline.read_summary(res / "fig1" / "summary.nc")
+        assert int(ds.attrs["seed"]) == seed_for({}, 0)
+    s = read_summary(res / "fig1" / "summary.nc")
     assert set(s) == {"G", "G_inset", "CF", "G__literal"}
     g = s["G"]
     assert list(g["k_p"].values) == [0.0, 1000.0] and g.sizes["replicate"] == 1

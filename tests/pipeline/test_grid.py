@@ -3,33 +3,35 @@ import json
 
 import pytest
 
-from woundheal import Params, pipeline
+from woundheal import Params
+from woundheal.pipeline.grid import (expand_grid, figure_names, point_params, replicate_chunks, run_id,
+                                     run_table, sweeps_of)
 
 
 def test_paper_sweep_sizes(config):
     """Row counts follow the spec's grids (section 1 and its run-count estimate)."""
-    fig3 = pipeline.expand_grid(config, "fig3")
+    fig3 = expand_grid(config, "fig3")
     ab = fig3[fig3.sweep == "AB"]
     assert len(ab) == 5 * 8 * 5 and ab.run_id.nunique() == 40
-    s4 = pipeline.expand_grid(config, "s4")
+    s4 = expand_grid(config, "s4")
     assert len(s4[s4.sweep == "BC"]) == 2 * 6 * 3 * 6
-    fig2 = pipeline.expand_grid(config, "fig2")
+    fig2 = expand_grid(config, "fig2")
     assert fig2[fig2.sweep == "AB"].run_id.nunique() == 6 * 8
-    fig1 = pipeline.expand_grid(config, "fig1")
+    fig1 = expand_grid(config, "fig1")
     assert (fig1[fig1.sweep == "G"].groupby("run_id").size() == 10).all()
 
 
 def test_default_point_shared_by_fig1_fig3_fig4(config):
-    default = pipeline.run_id({})
+    default = run_id({})
     for fig, sweep, point in (("fig1", "G", dict(k_p=4.0)), ("fig3", "AB", dict(E_s=4.0, k_p=4.0)),
                               ("fig4", "CDE", dict(p0=3.6, k_p=4.0))):
-        t = pipeline.expand_grid(config, fig)
+        t = expand_grid(config, fig)
         t = t[t.sweep == sweep]
         sel = t
         for k, v in point.items():
             sel = sel[sel[k].astype(float) == v]
         assert set(sel.run_id) == {default}, (fig, sel.run_id.unique())
-    table = pipeline.run_table(config)
+    table = run_table(config)
     row = table[table.run_id == default]
     assert len(row) == 1
     row = row.iloc[0]
@@ -41,10 +43,10 @@ def test_default_point_shared_by_fig1_fig3_fig4(config):
 
 
 def test_run_table_has_one_row_per_distinct_parameter_set(config):
-    table = pipeline.run_table(config)
+    table = run_table(config)
     assert table.run_id.is_unique and table.params.is_unique
-    per_fig = sum(pipeline.expand_grid(config, f).drop_duplicates(["run_id", "replicate"]).shape[0]
-                  for f in pipeline.figure_names(config))
+    per_fig = sum(expand_grid(config, f).drop_duplicates(["run_id", "replicate"]).shape[0]
+                  for f in figure_names(config))
     assert table.n_replicates.sum() < per_fig  # dedup saves runs
     print(f"\npaper scale: {len(table)} points, {table.n_replicates.sum()} runs "
           f"({per_fig} without deduplication)")
@@ -57,11 +59,11 @@ def test_run_table_has_one_row_per_distinct_parameter_set(config):
     {"adhesion": "constant", "catch_f0": 9.0}, {"kappa_star": -0.1},
 ])
 def test_equal_physics_equal_id(params):
-    assert pipeline.run_id(params) == pipeline.run_id({})
+    assert run_id(params) == run_id({})
 
 
 def test_different_physics_different_id():
-    ids = {pipeline.run_id(p) for p in (
+    ids = {run_id(p) for p in (
         {}, {"k_p": 0.0}, {"k_p": 1000.0}, {"E_s": 16.0}, {"shape": "ellipse", "AR": 4.0},
         {"shape": "flower"}, {"switching": "curvature"}, {"switching": "curvature", "kappa_star": 0.1},
         {"t1": False}, {"adhesion": "catch"})}
@@ -70,32 +72,32 @@ def test_different_physics_different_id():
 
 
 def test_point_params_mode_p0_and_linked(config):
-    sw = pipeline.sweeps_of(config, "fig2")["AB"]
-    assert pipeline.point_params(config, sw, dict(R=30.0, k_p=0.0))["N"] == 250
-    assert pipeline.point_params(config, sw, dict(R=20.0, k_p=0.0))["N"] == 200
-    assert "N" not in pipeline.point_params(config, sw, dict(R=15.0, k_p=0.0))
-    e = pipeline.sweeps_of(config, "fig2")["E"]
-    cs = pipeline.point_params(config, e, dict(flower_eps=0.2, mode="CS"))
+    sw = sweeps_of(config, "fig2")["AB"]
+    assert point_params(config, sw, dict(R=30.0, k_p=0.0))["N"] == 250
+    assert point_params(config, sw, dict(R=20.0, k_p=0.0))["N"] == 200
+    assert "N" not in point_params(config, sw, dict(R=15.0, k_p=0.0))
+    e = sweeps_of(config, "fig2")["E"]
+    cs = point_params(config, e, dict(flower_eps=0.2, mode="CS"))
     assert cs["switching"] == "curvature" and cs["shape"] == "flower"
-    c4 = pipeline.sweeps_of(config, "fig4")["CDE"]
-    assert Params.from_dict(pipeline.point_params(config, c4, dict(p0=4.2, k_p=4.0))).P0 == pytest.approx(42.0)
+    c4 = sweeps_of(config, "fig4")["CDE"]
+    assert Params.from_dict(point_params(config, c4, dict(p0=4.2, k_p=4.0))).P0 == pytest.approx(42.0)
 
 
 def test_same_as_shares_runs(config):
-    a = pipeline.expand_grid(config, "s6")
-    b = pipeline.expand_grid(config, "fig3")
+    a = expand_grid(config, "s6")
+    b = expand_grid(config, "fig3")
     assert set(a[a.sweep == "A"].run_id) == set(b[b.sweep == "AB"].run_id)
 
 
 def test_scales_reduce_the_dag(config):
-    paper = pipeline.run_table(config)
-    quick = pipeline.run_table(dict(config, scale="quick"))
-    tiny = pipeline.run_table(dict(config, scale="tiny"))
+    paper = run_table(config)
+    quick = run_table(dict(config, scale="quick"))
+    tiny = run_table(dict(config, scale="tiny"))
     assert tiny.n_replicates.sum() < quick.n_replicates.sum() < paper.n_replicates.sum()
     q = json.loads(quick.params.iloc[0])
     assert q["t_max"] == config["scales"]["quick"]["held"]["t_max"]
     # the scale's held values never override a swept key (S14 sweeps N under tiny's N = 40)
-    s14 = pipeline.expand_grid(dict(config, scale="tiny"), "s14")
+    s14 = expand_grid(dict(config, scale="tiny"), "s14")
     ns = {json.loads(p).get("N", 150) for p in s14[s14.sweep == "A"].params}
     assert ns == {50, 250}
     print(f"\nruns: paper {paper.n_replicates.sum()}, quick {quick.n_replicates.sum()}, "
@@ -103,6 +105,6 @@ def test_scales_reduce_the_dag(config):
 
 
 def test_replicate_chunks():
-    assert pipeline.replicate_chunks(10, 5) == [(0, 5), (5, 10)]
-    assert pipeline.replicate_chunks(6, 5) == [(0, 5), (5, 6)]
-    assert pipeline.replicate_chunks(1, 5) == [(0, 1)]
+    assert replicate_chunks(10, 5) == [(0, 5), (5, 10)]
+    assert replicate_chunks(6, 5) == [(0, 5), (5, 6)]
+    assert replicate_chunks(1, 5) == [(0, 1)]

@@ -6,7 +6,8 @@ import yaml
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
-from woundheal import pipeline
+from woundheal.pipeline.configuration import check_config, load_config, validate_config
+from woundheal.pipeline.grid import ConfigError
 
 from .conftest import ROOT, snakemake, workdir_with_config
 
@@ -20,7 +21,7 @@ def _raw():
 
 def test_repository_config_is_valid():
     validate(_raw(), SCHEMA)
-    pipeline.check_config(_raw())
+    check_config(_raw())
 
 
 @pytest.mark.parametrize("mutate, needle", [
@@ -30,7 +31,7 @@ def test_repository_config_is_valid():
     (lambda c: c["figures"].update(fig9={"sweeps": {"A": {"grid": {}}}}), "fig9"),
     (lambda c: c["figures"]["fig3"]["sweeps"]["F"]["scene"].update(output_geometry="yes"), "yes"),
     (lambda c: c["seeds"].update(base=-1), "-1"),
-    # the videos section (woundheal.video, docs/pipeline.md "Videos")
+    # the videos section (woundheal.figures.video, docs/pipeline.md "Videos")
     (lambda c: c["videos"].update(fsp=12), "fsp"),
     (lambda c: c["videos"]["s1"].update(tractons=True), "tractons"),
     (lambda c: c["videos"]["s2"]["panels"][0].update(selekt={"mode": "PS"}), "selekt"),
@@ -59,8 +60,8 @@ def test_parameter_check_rejects(mutate, needle):
     cfg = _raw()
     mutate(cfg)
     validate(copy.deepcopy(cfg), SCHEMA)  # structurally fine ...
-    with pytest.raises(pipeline.ConfigError) as e:  # ... but the parameters are not
-        pipeline.check_config(cfg)
+    with pytest.raises(ConfigError) as e:  # ... but the parameters are not
+        check_config(cfg)
     assert needle in str(e.value)
 
 
@@ -98,8 +99,8 @@ def test_snakemake_stops_naming_the_key(tmp_path):
 def test_schema_message_names_key_and_range(mutate, message):
     cfg = _raw()
     mutate(cfg)
-    with pytest.raises(pipeline.ConfigError) as e:
-        pipeline.validate_config(cfg, SCHEMA)
+    with pytest.raises(ConfigError) as e:
+        validate_config(cfg, SCHEMA)
     msg = str(e.value)
     assert message in msg and "\n" not in msg and len(msg) < 400, msg
 
@@ -112,8 +113,8 @@ def test_schema_message_names_key_and_range(mutate, message):
 def test_config_file_yaml_errors_name_file_and_line(tmp_path, text, message):
     p = tmp_path / "c.yaml"
     p.write_text(text)
-    with pytest.raises(pipeline.ConfigError) as e:
-        pipeline.load_config(p)
+    with pytest.raises(ConfigError) as e:
+        load_config(p)
     assert str(e.value).startswith(str(p)) and message in str(e.value), str(e.value)
 
 

@@ -7,15 +7,18 @@ import pandas as pd
 import pytest
 import xarray as xr
 
-from woundheal import pipeline
+from woundheal.io.netcdf import read_summary
+from woundheal.pipeline.grid import run_id, seed_for
+from woundheal.pipeline.runs import run_point
+from woundheal.pipeline.summaries import summarize_figure, summarize_point, summarize_run
 
 TINY = dict(N=30, t_max=1.0, relax_time=0.5, strain_energy_every=1)  # 17 steps, 2 frames
 
 
 @pytest.fixture(scope="module")
 def point_runs(tmp_path_factory):
-    d = tmp_path_factory.mktemp("point") / "runs" / pipeline.run_id(TINY)
-    outs = pipeline.run_point(TINY, [1, 0], [d / "rep1.nc", d / "rep0.nc"], log_path=d / "log.txt")
+    d = tmp_path_factory.mktemp("point") / "runs" / run_id(TINY)
+    outs = run_point(TINY, [1, 0], [d / "rep1.nc", d / "rep0.nc"], log_path=d / "log.txt")
     return d, outs
 
 
@@ -23,7 +26,7 @@ def test_run_point_writes_each_replicate_with_its_seed(point_runs):
     d, outs = point_runs
     for k, f in zip([1, 0], outs):
         with xr.open_dataset(f) as ds:
-            assert int(ds.attrs["seed"]) == pipeline.seed_for(TINY, k)
+            assert int(ds.attrs["seed"]) == seed_for(TINY, k)
             assert ds.attrs["run_id"] == d.name and int(ds.attrs["replicate"]) == k
     log = (d / "log.txt").read_text()
     assert "rep 0 done" in log and "rep 1 done" in log
@@ -32,7 +35,7 @@ def test_run_point_writes_each_replicate_with_its_seed(point_runs):
 
 def test_summarize_point_and_figure_from_trajectories(point_runs, tmp_path):
     d, outs = point_runs
-    pipeline.summarize_point(outs, d / "summary.nc")
+    summarize_point(outs, d / "summary.nc")
     with xr.open_dataset(d / "summary.nc") as s:
         assert list(s.replicate.values) == [0, 1]
         assert "closure_time_capped" in s and "ts_area_fraction" in s
@@ -42,8 +45,8 @@ def test_summarize_point_and_figure_from_trajectories(point_runs, tmp_path):
     table = pd.DataFrame([dict(figure="x", sweep="S", dims="k_p", k_p=4.0, replicate=k, run_id=rid)
                           for k in (0, 1)])
     for inputs in ([d / "summary.nc"], outs):  # point summaries, or trajectories summarised on the fly
-        summ = pipeline.summarize_figure(inputs, table, tmp_path / "fig.nc")
-        back = pipeline.read_summary(tmp_path / "fig.nc")
+        summ = summarize_figure(inputs, table, tmp_path / "fig.nc")
+        back = read_summary(tmp_path / "fig.nc")
         assert set(back) == {"S"}
         ds = back["S"]
         assert ds["closure_time_capped"].dims == ("k_p", "replicate")
@@ -58,7 +61,7 @@ def test_fallback_summary_when_observables_fail(point_runs, monkeypatch):
         raise RuntimeError("observables under construction")
 
     monkeypatch.setattr(obs, "summarize", broken)
-    s = pipeline.summarize_run(point_runs[1][0])
+    s = summarize_run(point_runs[1][0])
     assert s.attrs["summary_source"].startswith("fallback (RuntimeError")
     assert int(s["censored"]) == 1 and float(s["closure_time_capped"]) == TINY["t_max"]
     assert np.isfinite(float(s["mean_strain_energy"]))
@@ -67,41 +70,41 @@ def test_fallback_summary_when_observables_fail(point_runs, monkeypatch):
 
 
 def test_model_failure_is_recorded_not_dropped(tmp_path, monkeypatch):
-    import woundheal.simulation as sim
-    from woundheal.tissue import TissueError
+    import woundheal.model.simulation as sim
+    from woundheal.model.tissue import TissueError
 
     def uncuttable(*a, **k):
         raise TissueError("the wound did not leave one simply connected annulus of cells")
 
     monkeypatch.setattr(sim, "simulate", uncuttable)
     out = tmp_path / "rep0.nc"
-    pipeline.run_point(TINY, [0], [out])
+    run_point(TINY, [0], [out])
     with xr.open_dataset(out) as ds:
         assert int(ds.attrs["failed"]) == 1 and ds.attrs["error_type"] == "TissueError"
-        assert int(ds.attrs["seed"]) == pipeline.seed_for(TINY, 0)
-    s = pipeline.summarize_run(out)
+        assert int(ds.attrs["seed"]) == seed_for(TINY, 0)
+    s = summarize_run(out)
     assert int(s["failed"]) == 1 and np.isnan(float(s["closure_time_capped"]))
     assert int(s["censored"]) == 0 and s.attrs["summary_source"] == "failed run"
     assert "ts_area_fraction" in s and s["ts_area_fraction"].isnull().all()
     # a point with one failed replicate still stacks
     ok = tmp_path / "ok" / "rep1.nc"
     monkeypatch.undo()
-    pipeline.run_point(TINY, [1], [ok])
-    pipeline.summarize_point([out, ok], tmp_path / "summary.nc")
+    run_point(TINY, [1], [ok])
+    summarize_point([out, ok], tmp_path / "summary.nc")
     with xr.open_dataset(tmp_path / "summary.nc") as p:
         assert p["failed"].values.tolist() == [1, 0]
 
 
 def test_model_failure_can_stop_the_workflow(tmp_path, monkeypatch):
-    import woundheal.simulation as sim
+    import woundheal.model.simulation as sim
 
     def folded(*a, **k):
         raise sim.SimulationError("cell 7 folded")
 
     monkeypatch.setattr(sim, "simulate", folded)
     with pytest.raises(sim.SimulationError):
-        pipeline.run_point(TINY, [0], [tmp_path / "stop.nc"], on_error="stop")
+        run_point(TINY, [0], [tmp_path / "stop.nc"], on_error="stop")
     assert not (tmp_path / "stop.nc").exists()
-    pipeline.run_point(TINY, [0], [tmp_path / "rec.nc"])
+    run_point(TINY, [0], [tmp_path / "rec.nc"])
     with xr.open_dataset(tmp_path / "rec.nc") as ds:
         assert int(ds.attrs["failed"]) == 1 and "folded" in ds.attrs["error"]

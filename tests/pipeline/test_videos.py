@@ -9,7 +9,12 @@ import subprocess
 import numpy as np
 import pytest
 
-from woundheal import pipeline, video
+from woundheal.figures import video
+from woundheal.pipeline.configuration import load_config
+from woundheal.pipeline.grid import ConfigError, expand_grid, run_table
+from woundheal.pipeline.runs import failed_run
+from woundheal.pipeline.videos import (VIDEO_RUNS_DIR, VIDEO_SETTINGS, check_videos, render_video_job,
+                                       video_runs)
 
 from .conftest import snakemake, workdir_with_config
 from .test_dryrun import job_stats
@@ -23,7 +28,7 @@ TINY = dict(N=30, t_max=1.5, relax_time=0.5, output_geometry=True, output_substr
 def trajectories(tmp_path_factory):
     """Two tiny runs with geometry (mixed with substrate; purse-string without)."""
     from woundheal import Params, simulate
-    from woundheal.trajectory import write
+    from woundheal.model.trajectory import write
 
     d = tmp_path_factory.mktemp("video_runs")
     mixed = write(simulate(Params(**TINY), seed=1), d / "mixed.nc")
@@ -122,17 +127,17 @@ def test_gif_fallback_without_ffmpeg(trajectories, tmp_path, monkeypatch):
 def test_failed_run_panel_and_job(trajectories, tmp_path, monkeypatch):
     """A failed run's record becomes a captioned empty panel; render_video_job logs per panel."""
     from woundheal import Params
-    from woundheal.tissue import TissueError
-    from woundheal.trajectory import write
+    from woundheal.model.tissue import TissueError
+    from woundheal.model.trajectory import write
 
     monkeypatch.setattr(video, "find_ffmpeg", lambda: None)
-    failed = write(pipeline.failed_run(Params(), 1, "rdeadbeef00", 0, TissueError("no annulus")),
+    failed = write(failed_run(Params(), 1, "rdeadbeef00", 0, TissueError("no annulus")),
                    tmp_path / "failed.nc")
-    spec = dict(pipeline.VIDEO_SETTINGS, title="t", tractions=True, columns=None, dpi=40,
+    spec = dict(VIDEO_SETTINGS, title="t", tractions=True, columns=None, dpi=40,
                 panel_size=2.0, panels=[dict(label="ok", source="tiny", run_id="r0"),
                                         dict(label="bad", source="failed", run_id="r1")])
-    out = video.render_video_job(spec, [trajectories[0], failed], tmp_path / "s9.gif",
-                                 log_path=tmp_path / "log.txt")
+    out = render_video_job(spec, [trajectories[0], failed], tmp_path / "s9.gif",
+                           log_path=tmp_path / "log.txt")
     assert out.exists()
     log = (tmp_path / "log.txt").read_text()
     assert "panel 'bad': failed" in log and "wrote" in log
@@ -143,10 +148,10 @@ def test_failed_run_panel_and_job(trajectories, tmp_path, monkeypatch):
 # ------------------------------------------------------------------ configuration
 def test_videos_use_the_figures_runs(config):
     """At the paper scale every panel is replicate 0 of a figure's run with geometry."""
-    panels = pipeline.check_videos(config)
+    panels = check_videos(config)
     assert list(panels) == ["s1", "s2", "s3", "s4", "s5", "s6"]
-    assert pipeline.video_runs(config, panels=panels) == {}
-    grid = {f: pipeline.expand_grid(config, f) for f in ("fig1", "s2", "fig4", "s5", "fig2")}
+    assert video_runs(config, panels=panels) == {}
+    grid = {f: expand_grid(config, f) for f in ("fig1", "s2", "fig4", "s5", "fig2")}
 
     def rid(fig, sweep, **sel):
         g = grid[fig][grid[fig].sweep == sweep]
@@ -162,7 +167,7 @@ def test_videos_use_the_figures_runs(config):
         [rid("fig4", "AB", mode=m) for m in "C PS M".split()]
         + [rid("s5", "AC", mode=m) for m in "C PS M".split()])
     assert [p["run_id"] for p in panels["s5"]] == [rid("fig2", "FG", mode=m) for m in "C PS M CS".split()]
-    table = pipeline.run_table(config).set_index("run_id")
+    table = run_table(config).set_index("run_id")
     for ps in panels.values():
         for p in ps:
             assert p["in_table"] and p["path"] == f"results/runs/{p['run_id']}/rep0.nc"
@@ -171,18 +176,18 @@ def test_videos_use_the_figures_runs(config):
 
 
 def test_reduced_scale_simulates_dropped_points_for_the_videos():
-    cfg = pipeline.load_config(None, {"scale": "tiny"})
-    panels = pipeline.check_videos(cfg)
-    runs = pipeline.video_runs(cfg, panels=panels)
+    cfg = load_config(None, {"scale": "tiny"})
+    panels = check_videos(cfg)
+    runs = video_runs(cfg, panels=panels)
     assert runs  # the tiny grids keep 2 modes and 2 k_p values
-    table = pipeline.run_table(cfg)
+    table = run_table(cfg)
     for ps in panels.values():
         for p in ps:
             if not p["in_table"]:
-                assert p["path"].startswith(pipeline.VIDEO_RUNS_DIR) and p["run_id"] in runs
+                assert p["path"].startswith(VIDEO_RUNS_DIR) and p["run_id"] in runs
                 assert json.loads(runs[p["run_id"]]["scene"])["output_geometry"]
     # a video-only run id may equal a figure's run without geometry: its own folder, no clash
-    assert all(f"{pipeline.VIDEO_RUNS_DIR}/{r}" != f"results/runs/{r}" for r in runs)
+    assert all(f"{VIDEO_RUNS_DIR}/{r}" != f"results/runs/{r}" for r in runs)
     # the selected physics is kept: S2 is purse-string at every scale
     s2 = json.loads(panels["s2"][0]["run"]["params"] if "run" in panels["s2"][0]
                     else table.set_index("run_id").loc[panels["s2"][0]["run_id"], "params"])
@@ -210,8 +215,8 @@ def _params_panel(video_entry, params):
 def test_video_panels_errors_name_video_and_panel(mutate, needle, config):
     cfg = copy.deepcopy(config)
     mutate(cfg["videos"])
-    with pytest.raises(pipeline.ConfigError) as e:
-        pipeline.check_videos(cfg)
+    with pytest.raises(ConfigError) as e:
+        check_videos(cfg)
     for n in needle:
         assert n in str(e.value), str(e.value)
 
@@ -219,8 +224,8 @@ def test_video_panels_errors_name_video_and_panel(mutate, needle, config):
 def test_explicit_params_panel(config):
     cfg = copy.deepcopy(config)
     cfg["videos"]["s2"]["panels"][0] = {"params": {"k_p": 1000.0}, "label": "PS"}
-    p = pipeline.check_videos(cfg)["s2"][0]
-    assert p["run_id"] == pipeline.check_videos(config)["s2"][0]["run_id"] and p["in_table"]
+    p = check_videos(cfg)["s2"][0]
+    assert p["run_id"] == check_videos(config)["s2"][0]["run_id"] and p["in_table"]
 
 
 # ------------------------------------------------------------------ Snakemake

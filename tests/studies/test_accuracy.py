@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from woundheal import accuracy
-from woundheal.accuracy import StudyError, load_study, observed_order, paired_errors
+from woundheal.studies import accuracy
+from woundheal.studies.accuracy import StudyError, load_study, observed_order, paired_errors
 
 STUDY = "config/accuracy.yaml"
 

@@ -5,8 +5,8 @@ import math
 import pytest
 import yaml
 
-from woundheal import calibration_study as cs
-from woundheal import pipeline
+from woundheal.pipeline.grid import seed_for
+from woundheal.studies import calibration as cs
 
 STUDY = "config/calibration.yaml"
 
@@ -34,7 +34,7 @@ def test_bad_study_names_the_key(tmp_path):
 def test_calibration_seeds_are_disjoint_from_every_figure_seed():
     cfg = yaml.safe_load(open("config/config.yaml"))
     base = cfg["seeds"]["base"]
-    figure_seeds = {pipeline.seed_for(None, k, base, True) for k in range(200)}
+    figure_seeds = {seed_for(None, k, base, True) for k in range(200)}
     for scale in ("paper", "quick", "tiny", "ci"):
         assert not set(cs.load_study(STUDY, scale)["seeds"]) & figure_seeds
 

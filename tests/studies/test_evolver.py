@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from woundheal import topology
-from woundheal.energy import cell_forces
-from woundheal.evolver import evolver_available, evolver_forces
+from woundheal.model import topology
+from woundheal.model.energy import cell_forces
+from woundheal.studies.evolver import evolver_available, evolver_forces
 
 K, A0, GAMMA, P0 = 0.2, 100.0, 20.0, 36.0
 

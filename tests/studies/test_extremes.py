@@ -5,8 +5,8 @@ import pytest
 
 import woundheal
 from woundheal import Params
-from woundheal.mesh import check_mesh
-from woundheal.simulation import Simulation, SimulationError
+from woundheal.model.mesh import check_mesh
+from woundheal.model.simulation import Simulation, SimulationError
 
 CORNERS = {
     "crawl": dict(k_p=0.0), "purse_string": dict(k_p=1000.0),
@@ -43,7 +43,7 @@ def test_corner_runs_cleanly(name, tmp_path_factory):
     sim.run()
     st = sim.st
     # topology is consistent; cells may fold locally in the dynamics (counted, docs/model.md)
-    from woundheal.mesh import _check_topology
+    from woundheal.model.mesh import _check_topology
     assert _check_topology(st.cells, st.cell_n, st.alive) < 0
     assert sim.n_folded_cells() <= 0.1 * st.n_cells, sim.n_folded_cells()
     assert np.isfinite(st.x[:st.n_vert][st.alive[:st.n_vert]]).all()
@@ -99,9 +99,9 @@ def test_a_step_too_large_for_the_protrusion_stops_with_the_dt_to_use():
 
 
 
-# ---- the full-run corner table (woundheal.extremes; `snakemake -j2 accuracy`)
+# ---- the full-run corner table (woundheal.studies.extremes; `snakemake -j2 accuracy`)
 def test_corner_table_covers_every_corner_at_both_motility_ends():
-    from woundheal import extremes
+    from woundheal.studies import extremes
 
     jobs = extremes.jobs()
     assert len(jobs) == 2 * len(extremes.CORNERS) and len(set(jobs)) == len(jobs)
@@ -111,7 +111,7 @@ def test_corner_table_covers_every_corner_at_both_motility_ends():
 
 
 def test_run_corner_reports_both_steps_and_errors(tmp_path):
-    from woundheal import extremes
+    from woundheal.studies import extremes
 
     # the literal reading: this checks the reporting (the calibrated reading's dt error is the
     # subject of the corner test above)

@@ -1,17 +1,19 @@
-"""Scenes (woundheal.scenes): recording choices never change the dynamics, their cost is
+"""Scenes (woundheal.studies.scenes): recording choices never change the dynamics, their cost is
 measured, and a model reduction is used only inside its claim's tolerance and where it saves."""
 import json
 
 import pytest
 
-from woundheal import pipeline, scenes
+from woundheal.pipeline.configuration import load_config, repo_root
+from woundheal.pipeline.grid import run_table
+from woundheal.studies import scenes
 
 TINY = {"N": 40, "t_max": 3.0, "relax_time": 2.0, "k_p": 4.0}
 
 
 @pytest.fixture(scope="module")
 def config():
-    return pipeline.load_config(pipeline.repo_root() / "config" / "config.yaml")
+    return load_config(repo_root() / "config" / "config.yaml")
 
 
 def test_labels():
@@ -23,7 +25,7 @@ def test_labels():
 
 def test_distinct_scenes_cover_every_run(config):
     ds = scenes.distinct_scenes(config)
-    rt = pipeline.run_table(config)
+    rt = run_table(config)
     assert sum(d["n_runs"] for d in ds) == int(rt["n_replicates"].sum())
     assert sum(d["n_points"] for d in ds) == len(rt)
     assert len({json.dumps(d["scene"], sort_keys=True) for d in ds}) == len(ds)
