@@ -9,7 +9,7 @@ TissueError message that stopped it), the closure time at both steps and its rel
 the area left at the end, the largest number of locally folded cells in any frame, and whether
 every recorded energy stayed finite. :func:`passive_energy` checks the physics of a passive
 tissue (no activity, no kinetics): its energy must not increase. The short-window versions of
-the same corners are the tests of ``tests/test_extremes.py``. Times in min, areas in um^2.
+the same corners are the tests of ``tests/studies/test_extremes.py``. Times in min, areas in um^2.
 """
 from __future__ import annotations
 
