@@ -47,7 +47,7 @@ def main():
     ap.add_argument("--t-early", type=float, default=10.0, help="min: window of SE(t), T(t) errors")
     ap.add_argument("--set", action="append", default=[], help="KEY=VALUE scene overrides")
     args = ap.parse_args()
-    from woundheal.params import load_params
+    from woundheal.model.params import load_params
 
     margins = [float(m) for m in args.margins.split(",")]
     seeds = [int(s) for s in args.seeds.split(",")]

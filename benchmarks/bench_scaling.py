@@ -37,7 +37,7 @@ def main():
         load = csv.read_text().splitlines()[0].split("load ")[-1]
         return plot(rows, args.out, load)
     from woundheal import Params
-    from woundheal.simulation import Simulation
+    from woundheal.model.simulation import Simulation
 
     print(f"load average at start: {' '.join(f'{v:.2f}' for v in os.getloadavg())}")
     rows = []

@@ -51,8 +51,8 @@ import sys, time
 t0 = time.perf_counter()
 import woundheal
 from woundheal import Params
-from woundheal.simulation import Simulation
-from woundheal.trajectory import Recorder
+from woundheal.model.simulation import Simulation
+from woundheal.model.trajectory import Recorder
 t1 = time.perf_counter()
 sim = Simulation(Params(output_geometry=True), 0, tissue_cache=sys.argv[1])
 rec = Recorder(sim)
@@ -83,7 +83,7 @@ def fresh_default_run(cache: str, n: int = 3) -> list:
 
 def full_step_ms(p, n=100, warm=10):
     """Mean wall time (ms) of ``Simulation.step`` at ``p`` (seed 0), after ``warm`` steps."""
-    from woundheal.simulation import Simulation
+    from woundheal.model.simulation import Simulation
 
     s = Simulation(p, 0)
     for _ in range(warm):
@@ -215,7 +215,7 @@ def main():
         sim.step()
     prof = step_profile(sim)
     print("  per step (ms): " + ", ".join(f"{k} {v:.3f}" for k, v in prof.items()))
-    from woundheal.trajectory import Recorder
+    from woundheal.model.trajectory import Recorder
 
     rec = Recorder(sim)
     rec.record(sim)

@@ -190,7 +190,7 @@ def test_run_reuses_the_tissue_cache(tmp_path, monkeypatch, capsys):
     cache and reads it back afterwards, bit-identically; --no-tissue-cache builds."""
     import xarray as xr
 
-    monkeypatch.setattr(woundheal.simulation, "simulate", _REAL_SIMULATE)  # undo no_compute
+    monkeypatch.setattr(woundheal.model.simulation, "simulate", _REAL_SIMULATE)  # undo no_compute
     monkeypatch.setenv("WOUNDHEAL_CACHE", str(tmp_path / "cache"))
     args = ["run", "--set", "N=20", "--set", "R=6", "--set", "t_max=0.5", "--set", "relax_time=0",
             "--quiet"]

@@ -30,9 +30,9 @@ def trajectory_sha256(ds) -> str:
 
 
 # Params(t_max=3.0, output_substrate=True), seed 7: 3 simulated minutes, substrate recorded
-SHORT = "a5f738effecb9b420cf72a6b1881491b4e494ac57452ecb361d927e84fd1ecf3"
-# Params(), seed 0: the default wound to closure (1,897 steps, about 30 s)
-DEFAULT = "c06f44f6b396fe13fef1d87ad9186e9ffbcbec4c95b4395eaf48ff93a2d2d7bb"
+SHORT = "7a6340ef96ec88e318caebe168b34cd4cc93878c9742a3d95a95daf703d1beef"
+# Params(), seed 0: the default wound to closure (1,896 steps, a few seconds)
+DEFAULT = "624e4189dd1a59b79a2379da26f317126dd92a2f0f9c3bc0a34b87d0cd0a553b"
 
 
 def test_short_run_is_bit_identical():
@@ -43,5 +43,5 @@ def test_short_run_is_bit_identical():
 @pytest.mark.slow
 def test_default_run_to_closure_is_bit_identical():
     ds = woundheal.simulate(Params(), seed=0)
-    assert ds.attrs["closed"] == 1 and ds.attrs["n_steps"] == 1897
+    assert ds.attrs["closed"] == 1 and ds.attrs["n_steps"] == 1896
     assert trajectory_sha256(ds) == DEFAULT

@@ -76,7 +76,7 @@ def test_rigid_bond_step_ws_is_bit_identical_to_rigid_bond_step(moves):
     """The allocation-free step (only bonded nodes assembled) reproduces rigid_bond_step bit for
     bit, with shared nodes, pinned bonds (l0 = 0), fixed nodes and dead vertices, twice in a row
     (the workspace's marks are cleared)."""
-    from woundheal.integrate import NodeWorkspace, rigid_bond_step_ws
+    from woundheal.model.integrate import NodeWorkspace, rigid_bond_step_ws
 
     rng = np.random.default_rng(4)
     nn, nv = 400, 120

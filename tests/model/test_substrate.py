@@ -40,7 +40,7 @@ def test_lattice_walk_finds_the_nearest_node_on_a_deformed_mesh(amp, wave, seed)
 def test_lattice_spring_forces_are_bit_identical_to_the_spring_list(x_lo, y_hi, amp, seed):
     """The row-wise kernel of the step gives spring_forces' sums bit for bit (both row
     parities at the edges, odd and even widths, rest and deformed)."""
-    from woundheal.substrate import SpringWorkspace, lattice_spring_forces, spring_forces
+    from woundheal.model.substrate import SpringWorkspace, lattice_spring_forces, spring_forces
 
     lat = make_lattice(x_lo, 20.0, -20.0, y_hi, 1.387)
     x, y = lat.reference_positions()
@@ -54,21 +54,21 @@ def test_lattice_spring_forces_are_bit_identical_to_the_spring_list(x_lo, y_hi, 
     lattice_spring_forces(rx, ry, lat.nx, lat.ny, 17.3, lat.a, gx, gy, SpringWorkspace(x.size).g)
     assert np.array_equal(fx.view(np.int64), gx.view(np.int64))
     assert np.array_equal(fy.view(np.int64), gy.view(np.int64))
-    from woundheal.substrate import RowWorkspace, lattice_spring_forces_rows
+    from woundheal.model.substrate import RowWorkspace, lattice_spring_forces_rows
 
     rw = RowWorkspace(lat.nx)
     hx, hy = np.full(x.size, np.nan), np.full(x.size, np.nan)
     lattice_spring_forces_rows(rx, ry, lat.nx, lat.ny, 17.3, lat.a, hx, hy, rw.gE, rw.gL, rw.gR)
     assert np.array_equal(fx.view(np.int64), hx.view(np.int64))
     assert np.array_equal(fy.view(np.int64), hy.view(np.int64))
-    from woundheal.substrate import lattice_spring_energy, spring_energy
+    from woundheal.model.substrate import lattice_spring_energy, spring_energy
 
     e = lattice_spring_energy(rx, ry, lat.nx, lat.ny, 17.3, lat.a, np.empty(lat.nx))
     assert e == spring_energy(rx, ry, a, b, 17.3, lat.a)
 
 
 def test_crop_lattice_keeps_the_nodes_and_covers_the_box():
-    from woundheal.substrate import crop_lattice
+    from woundheal.model.substrate import crop_lattice
 
     lat = make_lattice(-80, 70, -60, 75, 1.387)
     x, y = lat.reference_positions()

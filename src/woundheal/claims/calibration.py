@@ -75,7 +75,7 @@ def c03(s):
     return Outcome([Part("speed in [10, 20] um/hr", bool(10 <= m <= 20),
                          f"mean {fmt(m)} um/hr over {len(v)} seeds (range {fmt(v.min())}-{fmt(v.max())}) at "
                          f"f_p = {fmt(g.attrs.get('f_p_uN', float('nan')))} uN")],
-                   n=str(len(v)), note="woundheal.calibration.single_cell_speed after a 10-min transient "
+                   n=str(len(v)), note="woundheal.model.calibration.single_cell_speed after a 10-min transient "
                    "(docs/model.md, Calibration)")
 
 

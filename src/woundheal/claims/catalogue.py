@@ -4,7 +4,7 @@ the check uses (the report groups by it; "methods" for claims without a simulate
 statement, as the spec words it. Generated once from the spec; edit here when the spec changes."""
 
 #: the anchor claims the calibration study scores to choose the calibrated reading
-#: (woundheal.calibration_study, docs/model.md "Readings"): used for calibration, so not evidence;
+#: (woundheal.studies.calibration, docs/model.md "Readings"): used for calibration, so not evidence;
 #: every other claim is validation and is never tuned to
 CALIBRATION_CLAIMS = ("C01", "C02", "C03", "C05", "C24", "C25")
 

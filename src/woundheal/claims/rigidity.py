@@ -273,7 +273,7 @@ def c39(s):
              Part("lifetime maximum", bool(abs(f[i] / 1000 - 3.881) <= 0.01 and abs(k[i] - 8.826) <= 0.01),
                   f"f* = {f[i] / 1000:.3f} uN, k_off = {k[i]:.3f} /hr"),
              Part("rises then falls", bool(0 < i < len(f) - 1), f"argmin k_off at index {i} of {len(f)}")]
-    return Outcome(parts, n="-", note="formula check on woundheal.adhesion.catch_bond_koff (no simulation)")
+    return Outcome(parts, n="-", note="formula check on woundheal.model.adhesion.catch_bond_koff (no simulation)")
 
 
 @check("C40", "catch bonds, k_p = 4: time- and bond-averaged realised k_off differs by >= 20 % between 1 and 16 kPa")

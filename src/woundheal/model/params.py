@@ -19,7 +19,7 @@ __all__ = ["Params", "ParamError", "FIELD_INFO", "load_params", "F_P_CALIBRATE",
            "READINGS", "READING_FIELDS", "CALIBRATION_VERSION"]
 
 #: f_p value meaning "the force at which the isolated calibration cell crawls at 15 um/hr (C03),
-#: for the parameters in force" (resolved by :func:`woundheal.calibration.calibrated_f_p`, cached
+#: for the parameters in force" (resolved by :func:`woundheal.model.calibration.calibrated_f_p`, cached
 #: on disk by its inputs)
 F_P_CALIBRATE = -1.0
 #: bump when the single-cell set-up or the f_p search changes what it finds: every cached f_p
@@ -33,7 +33,7 @@ NAMED_VALUES = {"f_p": {"paper": 2.0, "calibrated": F_P_CALIBRATE}}
 #: "Readings"). A field left at None takes its reading's value; a field set explicitly wins.
 #: ``literal``: Table 1 as printed, the spec's proposals (L_max = 1.5 um, mobility 1, every
 #: boundary T1, front-half calibration cell) and the paper's f_p = 2 uN.
-#: ``calibrated``: chosen by the calibration study (``woundheal.calibration_study``) on the anchor
+#: ``calibrated``: chosen by the calibration study (``woundheal.studies.calibration``) on the anchor
 #: claims C01, C02, C03, C05, C24 and C25 only, with f_p always re-calibrated by C03.
 READINGS = {
     "literal": dict(mobility=1.0, L_max=1.5, wound_t1="all", calibration_protrusion="front_half",

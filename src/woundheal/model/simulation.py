@@ -238,7 +238,7 @@ class Simulation:
     def step(self) -> None:
         st, p, ip, rng = self.st, self.p, self.ip, self.rng
         n = st.n_vert
-        # 1. adhesions (draws keyed on persistent vertex ids: see woundheal.rng)
+        # 1. adhesions (draws keyed on persistent vertex ids: see woundheal.model.rng)
         ids = np.where(st.alive[:n], st.vid[:n], -1)
         u_off = uniforms(self.dyn_seed, STREAM_UNBIND, st.step, ids)
         u_on = uniforms(self.dyn_seed, STREAM_BIND, st.step, ids)
@@ -453,7 +453,7 @@ def simulate(params: Params | None = None, seed: int = 0, progress=None, tissue_
     """Simulate one wound to closure; returns the trajectory ``xarray.Dataset``.
 
     ``progress(step, n_max, area_fraction)`` is called after every step when given.
-    ``tissue_cache``: a folder of initial tissues (``woundheal.tissue_cache``; bit-identical
+    ``tissue_cache``: a folder of initial tissues (``woundheal.model.tissue_cache``; bit-identical
     results, 3-4 s saved per run that shares its tissue with an earlier one); None: build.
     """
     from .trajectory import Recorder

@@ -302,7 +302,7 @@ def read(path):
 
 
 def params_of(ds):
-    """The :class:`~woundheal.params.Params` a trajectory was run with."""
+    """The :class:`~woundheal.model.params.Params` a trajectory was run with."""
     from .params import Params
 
     return Params.from_dict(json.loads(ds.attrs["params"]))
