@@ -4,7 +4,7 @@
 :data:`TESTS` maps a claim id to the bullets that follow its statement in our reading of the paper
 (``paper-spec.md`` section 2: the test, what it needs, notes). It is extracted, not retyped:
 ``python -m woundheal.claims.spec_tests PATH/TO/paper-spec.md`` rewrites ``spec_tests_data.json``
-beside this module, and ``tests/claims/test_catalogue.py`` checks that every claim of the catalogue
+beside this module, and ``tests/claims/test_report_scale.py`` checks that every claim of the catalogue
 has its text. The statements themselves are in :mod:`woundheal.claims.catalogue`.
 """
 from __future__ import annotations
