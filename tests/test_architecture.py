@@ -40,9 +40,6 @@ LAYERS = {
 
 #: the exceptions: (rule, importer, imported module, name) -> why
 ALLOWED = {
-    ("private", "woundheal.model.tissue", "woundheal.model.mesh", "_check_topology"):
-        "mesh.py and tissue.py are being edited on another branch; the kernel becomes public "
-        "there (mesh.check_topology)",
     ("cycle", "woundheal.model.params", "woundheal.model.calibration", "calibrated_f_p"):
         "Params.resolved() resolves f_p = calibrated by the C03 search, which runs the simulator "
         "on Params: a lazy import, inside the model, at call time",

@@ -7,7 +7,7 @@ import pytest
 
 from woundheal.model import topology
 from woundheal.model.geometry import cell_geometry
-from woundheal.model.mesh import _check_topology
+from woundheal.model.mesh import check_topology
 from woundheal.model.simulation import Simulation
 
 
@@ -31,7 +31,7 @@ def test_extruding_outer_cells_keeps_the_mesh_and_the_wound(holed_patch):
     assert done <= set(outer)
     for c, area, nv, nbrs in ext:
         assert st.cell_n[c] == 0 and st.mode[c] == 0 and area > 0 and c not in nbrs
-    assert _check_topology(st.cells, st.cell_n, st.alive) < 0
+    assert check_topology(st.cells, st.cell_n, st.alive) < 0
     after = topology.boundary(st)
     np.testing.assert_array_equal(np.sort(after[5][after[4] != 2]), wound_before)
     assert int(st.alive[:st.n_vert].sum()) == n_alive - sum(e[2] for e in ext)
@@ -111,7 +111,7 @@ def test_fast_self_propulsion_absorbs_instead_of_inverting():
     st = sim.st
     ev = [e for e in sim.extrusion_events if e[4] >= 0]
     assert ev and sim.st.t * 60.0 >= 95.0 - 1e-6
-    assert _check_topology(st.cells, st.cell_n, st.alive) < 0
+    assert check_topology(st.cells, st.cell_n, st.alive) < 0
     for _, c, area, _, j in ev:
         assert 0.0 < area < 2.0 and st.cell_n[c] == 0 and j != c
 

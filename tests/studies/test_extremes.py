@@ -45,8 +45,8 @@ def test_corner_runs_cleanly(name, tmp_path_factory):
     sim.run()
     st = sim.st
     # topology is consistent; cells may fold locally in the dynamics (counted, docs/model.md)
-    from woundheal.model.mesh import _check_topology
-    assert _check_topology(st.cells, st.cell_n, st.alive) < 0
+    from woundheal.model.mesh import check_topology
+    assert check_topology(st.cells, st.cell_n, st.alive) < 0
     assert sim.n_folded_cells() <= 0.1 * st.n_cells, sim.n_folded_cells()
     assert np.isfinite(st.x[:st.n_vert][st.alive[:st.n_vert]]).all()
     assert sim.wound_area(sim.bs) > 0

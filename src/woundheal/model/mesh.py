@@ -213,3 +213,8 @@ def _check_topology(cells, cell_n, alive):
                 return 2 * (1 << 32) + i
             keys[key] = i
     return -1
+
+
+#: the topology kernel for callers outside this module: -1 when every loop is sound, else
+#: (code << 32) | cell, with the codes of :func:`check_mesh`
+check_topology = _check_topology

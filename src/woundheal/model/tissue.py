@@ -558,9 +558,9 @@ def _wounded_tissue_once(params, rng: np.random.Generator, ip=None) -> tuple[Sim
     st.compact()
     # topology must be sound and every cell positive; a cell folded locally by the relaxation (a
     # spike at a junction) is counted, as in the run (docs/model.md)
-    from .mesh import _check_topology
+    from .mesh import check_topology
 
-    if _check_topology(st.cells, st.cell_n, st.alive[:st.capacity]) >= 0:
+    if check_topology(st.cells, st.cell_n, st.alive[:st.capacity]) >= 0:
         raise TissueError("mesh topology broken after wounding")
     A, _, _, _ = cell_geometry(st.cells, st.cell_n, st.x, st.y)
     if A.min() <= 0:
