@@ -139,39 +139,9 @@ def rigid_bond_step_ws(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, fnx
             if not det <= 0.0:
                 Vx[j] = (m22[j] * b1[j] - m12[j] * b2[j]) / det
                 Vy[j] = (m11[j] * b2[j] - m12[j] * b1[j]) / det
-    # vertices (as rigid_bond_move_given_nodes; a bound vertex's node is marked)
-    dmax = 0.0
-    for v in range(n_vert):
-        if not alive[v]:
-            continue
-        if bound[v] == 0:
-            vx = fx[v] / mu
-            vy = fy[v] / mu
-        else:
-            j = node[v]
-            if l0[v] > L0_PIN:
-                dx = x[v] - rx[j]
-                dy = y[v] - ry[j]
-                d = math.sqrt(dx * dx + dy * dy)
-                nx_ = dx / d
-                ny_ = dy / d
-                vn = Vx[j] * nx_ + Vy[j] * ny_
-                fn = fx[v] * nx_ + fy[v] * ny_
-                vx = vn * nx_ + (fx[v] - fn * nx_) / mu
-                vy = vn * ny_ + (fy[v] - fn * ny_) / mu
-                bn = fn - mu * vn
-                bond_fx[v] = bn * nx_
-                bond_fy[v] = bn * ny_
-            else:
-                vx = Vx[j]
-                vy = Vy[j]
-                bond_fx[v] = fx[v] - mu * Vx[j]
-                bond_fy[v] = fy[v] - mu * Vy[j]
-        x[v] += vx * dt
-        y[v] += vy * dt
-        dd = math.sqrt(vx * vx + vy * vy) * dt
-        if dd > dmax or dd != dd:
-            dmax = dd if dd == dd else np.inf
+    # vertices (a bound vertex's node is marked)
+    dmax = _move_vertices(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, Vx, Vy, mu, dt,
+                          bond_fx, bond_fy)
     # nodes: an unbonded free node solves (mu_s I) V = F_j, written as the 2 x 2 solve above
     if substrate_moves:
         z = 0.0
@@ -187,20 +157,7 @@ def rigid_bond_step_ws(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, fnx
                 ry[j] += vyj * dt
     for t in range(nt):
         mark[touched[t]] = False
-    for v in range(n_vert):
-        if not alive[v] or bound[v] == 0:
-            continue
-        j = node[v]
-        if l0[v] > L0_PIN:
-            dx = x[v] - rx[j]
-            dy = y[v] - ry[j]
-            d = math.sqrt(dx * dx + dy * dy)
-            if d > 0.0:
-                x[v] = rx[j] + l0[v] * dx / d
-                y[v] = ry[j] + l0[v] * dy / d
-        else:
-            x[v] = rx[j]
-            y[v] = ry[j]
+    _project_onto_rods(n_vert, alive, bound, node, l0, x, y, rx, ry)
     return dmax
 
 
@@ -307,12 +264,11 @@ class QuasiStaticSubstrate:
 
 
 @njit(cache=True)
-def rigid_bond_move_given_nodes(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, Vx, Vy, mu,
-                                dt, bond_fx, bond_fy):
-    """Vertex update of the rigid-bond scheme for given node velocities (shared by the elastic
-    and quasi-static substrates): bound vertices take P V + (I - P) F / mu, unbound F / mu; the
-    bond force on the node P (F - mu V) is recorded; nodes and vertices move and bound vertices
-    are projected back onto their rods. Returns the largest vertex displacement (um)."""
+def _move_vertices(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, Vx, Vy, mu, dt, bond_fx,
+                   bond_fy):
+    """Move the vertices for given node velocities V: a bound vertex takes P V + (I - P) F / mu
+    (P the projection on its rod; a pinned rod, P = I), an unbound one F / mu; the bond force on
+    the node P (F - mu V) is recorded. Returns the largest vertex displacement (um), inf on NaN."""
     dmax = 0.0
     for v in range(n_vert):
         if not alive[v]:
@@ -345,9 +301,12 @@ def rigid_bond_move_given_nodes(n_vert, alive, bound, node, l0, x, y, rx, ry, fx
         dd = math.sqrt(vx * vx + vy * vy) * dt
         if dd > dmax or dd != dd:
             dmax = dd if dd == dd else np.inf
-    for j in range(rx.shape[0]):
-        rx[j] += Vx[j] * dt
-        ry[j] += Vy[j] * dt
+    return dmax
+
+
+@njit(cache=True)
+def _project_onto_rods(n_vert, alive, bound, node, l0, x, y, rx, ry):
+    """Put every bound vertex back at its rod length l0 from its (moved) node."""
     for v in range(n_vert):
         if not alive[v] or bound[v] == 0:
             continue
@@ -362,6 +321,21 @@ def rigid_bond_move_given_nodes(n_vert, alive, bound, node, l0, x, y, rx, ry, fx
         else:
             x[v] = rx[j]
             y[v] = ry[j]
+
+
+@njit(cache=True)
+def rigid_bond_move_given_nodes(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, Vx, Vy, mu,
+                                dt, bond_fx, bond_fy):
+    """Vertex update of the rigid-bond scheme for given node velocities (shared by the elastic
+    and quasi-static substrates): bound vertices take P V + (I - P) F / mu, unbound F / mu; the
+    bond force on the node P (F - mu V) is recorded; nodes and vertices move and bound vertices
+    are projected back onto their rods. Returns the largest vertex displacement (um)."""
+    dmax = _move_vertices(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, Vx, Vy, mu, dt,
+                          bond_fx, bond_fy)
+    for j in range(rx.shape[0]):
+        rx[j] += Vx[j] * dt
+        ry[j] += Vy[j] * dt
+    _project_onto_rods(n_vert, alive, bound, node, l0, x, y, rx, ry)
     return dmax
 
 
