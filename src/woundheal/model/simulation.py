@@ -41,26 +41,9 @@ __all__ = ["simulate", "SimulationError", "Simulation"]
 
 
 @njit(cache=True)
-def _loops_signed_area(lv, lid, x, y):
-    """Sum of the signed shoelace areas of concatenated loops (um^2)."""
-    a2 = 0.0
-    n = lv.shape[0]
-    for q in range(n):
-        u = lv[q]
-        nxt = q + 1
-        if nxt == n or lid[nxt] != lid[q]:
-            nxt = q
-            while nxt > 0 and lid[nxt - 1] == lid[q]:
-                nxt -= 1
-        v = lv[nxt]
-        a2 += x[u] * y[v] - x[v] * y[u]
-    return 0.5 * a2
-
-
-@njit(cache=True)
 def _wound_loops_area(loop_v, loop_id, loop_kind, x, y):
-    """Total area (um^2) of the wound loops (kind 1): ``-_loops_signed_area`` of their entries,
-    summed in the same order (bit for bit), without gathering them first."""
+    """Total area (um^2) of the wound loops (kind 1 of the boundary structure): minus half the
+    shoelace sum over their entries, in loop order, without gathering them first."""
     a2 = 0.0
     n = loop_v.shape[0]
     for q in range(n):
