@@ -1,10 +1,12 @@
-"""The small grid of tests/cluster (Fig 2 at the tiny scale, 2 replicates, 1.5 simulated min: 24
-runs, 12 point summaries, one figure) locally (-j2) and through a real single-node SLURM
+"""The small grid of tests/cluster (Fig 3 at the tiny scale, 2 replicates, 1.5 simulated min: 12
+runs, 6 point summaries, one figure; ``--target fig2``: the 12-point grid docs/cluster.md
+measured) locally (-j2) and through a real single-node SLURM
 (tests/cluster/start_slurm.sh) with the slurm profile, with and without job groups; prints the
 wall times and the overhead per SLURM job.
 
     python benchmarks/bench_slurm.py                   # needs root; ~15 min on 2 shared cores
     python benchmarks/bench_slurm.py --modes grouped   # some of: local grouped ungrouped
+    python benchmarks/bench_slurm.py --target fig2 --group-points 6   # docs/cluster.md's grid
 
 "Ungrouped" runs a copy of the workflow with the rules' `group:` lines removed (the profile's
 groups cannot be switched off from the command line: rule-level groups win), so every rule is
@@ -77,6 +79,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--modes", nargs="+", default=["local", "grouped", "ungrouped"])
     ap.add_argument("--group-points", type=int, default=GROUP_POINTS)
+    ap.add_argument("--target", default=GRID_TARGET, help="the figure of the small grid")
     a = ap.parse_args(argv)
     tmp = Path(tempfile.mkdtemp(prefix="bench_slurm-"))
     state = tempfile.mkdtemp(prefix="woundheal-slurm-", dir="/var/tmp")
@@ -92,7 +95,7 @@ def main(argv=None):
         for mode in a.modes:
             wd = make_workdir(tmp / mode)
             if mode == "local":
-                _, wall = snakemake(wd, "-j2", "--scheduler", "greedy", "--", GRID_TARGET, timeout=3600)
+                _, wall = snakemake(wd, "-j2", "--scheduler", "greedy", "--", a.target, timeout=3600)
                 res[mode] = dict(wall=wall, rules=rule_seconds(wd))
                 print(f"local -j2: {wall:.1f} s wall; rules' own wall {res[mode]['rules']:.1f} s", flush=True)
                 continue
@@ -101,7 +104,7 @@ def main(argv=None):
                 # snakemake() passes the repository's Snakefile first; a second -s wins
                 extra = ["-s", str(ungrouped_workflow(wd))]
             before = {j[0] for j in slurm_jobs(set())}
-            args = ["--profile", str(PROFILE), *STATUS, *extra, "--", GRID_TARGET]
+            args = ["--profile", str(PROFILE), *STATUS, *extra, "--", a.target]
             _, wall = snakemake(wd, *args, timeout=3600)
             jobs = slurm_jobs(before)
             inside = sum((e - s).total_seconds() for _, s, e in jobs)

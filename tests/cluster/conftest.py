@@ -22,13 +22,14 @@ SNAKEFILE = ROOT / "Snakefile"
 HERE = Path(__file__).resolve().parent
 PROFILE = ROOT / "config" / "profiles" / "slurm"
 
-# The small grid: Fig 2 at the tiny scale (12 points) with 2 replicates and 1.5 simulated
-# minutes: 24 simulations in 12 simulation jobs, 12 point summaries, one figure.
-GRID_TARGET = "fig2"
+# The small grid: Fig 3 at the tiny scale (6 points, one sweep with tractions) with 2 replicates
+# and 1.5 simulated minutes: 12 simulations in 6 simulation jobs, 6 point summaries, one figure.
+# Per-job start-up, not simulation, sets its time (about 2 s a job), so it is kept small.
+GRID_TARGET = "fig3"
 GRID_SCALE = {"max_replicates": 2, "held": {"t_max": 1.5, "relax_time": 1.0, "N": 40}}
-# for the small grid, 6 points per SLURM job: two point groups, which the 2-CPU test node runs
+# for the small grid, 3 points per SLURM job: two point groups, which the 2-CPU test node runs
 # side by side (cores: 1 per group job), then one figure job
-GROUP_POINTS = 6
+GROUP_POINTS = 3
 # the executor plugin's first status check comes 40 s after a submission by default (sensible on
 # a real cluster, where jobs last minutes); a test cluster answers in milliseconds
 TEST_FLAGS = ["--slurm-init-seconds-before-status-checks", "2", "--jobs", "2"]

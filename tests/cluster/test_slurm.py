@@ -24,9 +24,9 @@ from .conftest import (GRID_TARGET, GROUP_POINTS, PROFILE, TEST_FLAGS, kill_grou
 
 pytestmark = pytest.mark.slow
 
-# the cancel test packs 3 points per group (4 groups, two at a time on the 2-CPU node), so that
+# the cancel test packs 2 points per group (3 groups, two at a time on the 2-CPU node), so that
 # the rerun redoes one short group rather than half the grid
-CANCEL_POINTS = 3
+CANCEL_POINTS = 2
 
 
 def slurm_args(points=GROUP_POINTS, targets=(GRID_TARGET,)):
@@ -87,8 +87,8 @@ def test_small_grid_on_slurm_matches_local(slurm, local_grid, tmp_path):
     wd = make_workdir(tmp_path / "grid_slurm")
     r, wall = snakemake(wd, *slurm_args())
     out = r.stdout
-    # the jobs really went through SLURM, grouped (12 points at 6 per group, and the figure's two
-    # rules: 3 SLURM jobs for 26 rule jobs), and nothing is left in the queue
+    # the jobs really went through SLURM, grouped (6 points at 3 per group, and the figure's two
+    # rules: 3 SLURM jobs for 14 rule jobs), and nothing is left in the queue
     n_sbatch = out.count("has been submitted with SLURM jobid")
     assert 2 <= n_sbatch <= 5, out[-4000:]
     print(f"\nsmall grid ({len(expected_runs(wd))} runs): local -j2 {wall_local:.1f} s, "

@@ -112,28 +112,6 @@ def test_a_wound_that_breaks_the_rim_takes_the_next_voronoi_draw():
     assert int(np.sum(bs[4] == 1)) == 1 and int(np.sum(bs[4] == 2)) == 1
 
 
-def test_the_build_runs_blas_on_one_thread_and_restores_it():
-    """FIRE's dot products over large tissues must not split across BLAS threads (machine-
-    dependent sums); the limit is restored after the build."""
-    api = tissue._openblas_threads_api()
-    if api is None:
-        pytest.skip("numpy without its bundled OpenBLAS")
-    get, _ = api
-    before = get()
-    seen = []
-    real = tissue._wounded_tissue_once
-
-    def spy(*a, **k):
-        seen.append(get())
-        return real(*a, **k)
-
-    import unittest.mock
-
-    with unittest.mock.patch.object(tissue, "_wounded_tissue_once", spy):
-        tissue.make_wounded_tissue(Params(**SMALL).resolved(), np.random.default_rng(0))
-    assert seen == [1] and get() == before
-
-
 def test_lloyd_centroids_match_numpy_bit_for_bit():
     """The batched centroids of the Voronoi build equal the per-polygon numpy ones exactly
     (numpy's pairwise sums), including long and degenerate regions left to numpy."""

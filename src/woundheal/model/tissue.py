@@ -14,7 +14,6 @@ Lengths in um; the wound is centred at the origin.
 """
 from __future__ import annotations
 
-import contextlib
 import math
 
 import numpy as np
@@ -236,50 +235,6 @@ def _poly_centroid(poly):
                      ((y + np.roll(y, -1)) * cr).sum() / (6 * a)])
 
 
-# ----------------------------------------------------------------------------- BLAS threads
-def _openblas_threads_api():
-    """(get, set) of the OpenBLAS that numpy's wheel bundles (numpy.libs), or None (another
-    BLAS, or none found). The same calls threadpoolctl makes, without the dependency."""
-    import ctypes
-    import glob
-    import os
-
-    d = os.path.join(os.path.dirname(np.__file__), os.pardir, "numpy.libs")
-    for path in sorted(glob.glob(os.path.join(d, "*openblas*"))):
-        try:
-            lib = ctypes.CDLL(path)
-        except OSError:
-            continue
-        for sfx in ("scipy_openblas_%s_num_threads64_", "scipy_openblas_%s_num_threads",
-                    "openblas_%s_num_threads64_", "openblas_%s_num_threads"):
-            if hasattr(lib, sfx % "get") and hasattr(lib, sfx % "set"):
-                get, set_ = getattr(lib, sfx % "get"), getattr(lib, sfx % "set")
-                get.restype = ctypes.c_int
-                set_.argtypes = [ctypes.c_int]
-                return get, set_
-    return None
-
-
-@contextlib.contextmanager
-def one_blas_thread():
-    """numpy's OpenBLAS on one thread inside the block (restored after). FIRE's dot products
-    over more than about 10,000 vertices (N >~ 2,000 cells) otherwise split over threads, whose
-    partial sums make the tissue depend on the machine's core count, and whose spinning halves
-    the build's speed on a shared 2-core machine (3,000 cells: 44.5 -> 22.7 s). Below that size
-    OpenBLAS runs one thread anyway, so smaller tissues are unchanged bit for bit."""
-    api = _openblas_threads_api()
-    if api is None:
-        yield
-        return
-    get, set_ = api
-    n = get()
-    set_(1)
-    try:
-        yield
-    finally:
-        set_(n)
-
-
 # ----------------------------------------------------------------------------- relaxation
 def _forces_free(st, ip, mu_v0, polar, bs=None):
     fx = np.zeros(st.capacity)
@@ -490,8 +445,7 @@ def make_wounded_tissue(params, rng: np.random.Generator, ip=None) -> tuple[SimS
     errors = []
     for attempt in range(1, TISSUE_ATTEMPTS + 1):
         try:
-            with one_blas_thread():
-                st, diag = _wounded_tissue_once(params, rng, ip)
+            st, diag = _wounded_tissue_once(params, rng, ip)
         except TissueError as e:
             errors.append(str(e))
             continue

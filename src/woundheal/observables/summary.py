@@ -299,8 +299,6 @@ CLAIM_REDUCTIONS = (("edge_traction_area_rho", "edge_traction_area_p", "kappa_q2
 def _claim_reductions(f, out: dict, ser, gm):
     """Per-run reductions for the claim checks, added to ``out``; NaN with ``missing`` when the run
     cannot give them (``ser``: the traction series or None; ``gm``: why geometry is missing)."""
-    from scipy import stats
-
     put = partial(_put, out)
 
     # C18: Spearman rho(A(t), |edge T_r(t)|) over the substrate frames with A >= 0.05 A0
@@ -316,6 +314,10 @@ def _claim_reductions(f, out: dict, ser, gm):
         area = np.interp(t, f.time, f.area)
         m = np.isfinite(er) & (area >= 0.05 * f.area[0])
         if m.sum() >= 3 and np.ptp(er[m]) > 0 and np.ptp(area[m]) > 0:
+            # imported here, not per summary: scipy.stats is 0.5 s of a summary job's 2 s start-up,
+            # and only runs that record the substrate reach this line
+            from scipy import stats
+
             r = stats.spearmanr(area[m], er[m])
             rho, pv = float(r.statistic), float(r.pvalue)
     put("edge_traction_area_rho", rho, "1", "Spearman rho(A(t), |mean edge T_r(t)|), frames with A >= 0.05 A0",
