@@ -153,7 +153,35 @@ def measured(results: Path) -> list[str]:
         parts = ", ".join(f"{k} {v / 60:.1f}" for k, v in sorted(by_rule.items(), key=lambda kv: -kv[1]))
         lines.append(f"  sum of job wall times {tot / 60:.1f} min ({parts} min): about "
                      f"{tot / 120:.1f} min of wall time on 2 busy cores")
+        wall = workflow_wall(results.parent / ".snakemake" / "log")
+        if wall:
+            n, first, last = wall
+            w = (last - first).total_seconds()
+            lines.append(f"  workflow wall time {w / 60:.1f} min ({first:%Y-%m-%d %H:%M} to {last:%H:%M}, "
+                         f"the newest of {n} Snakemake log(s)); slot time not in any job "
+                         f"{(2 * w - tot) / 60:.1f} min of {2 * w / 60:.1f} "
+                         f"({100 * (2 * w - tot) / (2 * w):.0f} %: scheduling, and one core idle "
+                         f"while a long job ends the DAG)")
+        if over and sm:
+            sim = sum(sims)
+            lines.append(f"  time not in simulate(): {100 * (tot - sim) / tot:.0f} % of the job time "
+                         f"(simulation-job start-up and writing {sum(over) / 60:.1f} min, point "
+                         f"summaries {sum(sm) / 60:.1f} min, figures, videos and report "
+                         f"{(tot - sim - sum(over) - sum(sm)) / 60:.1f} min)")
     return lines
+
+
+def workflow_wall(logdir: Path):
+    """(number of logs, first, last timestamp) of the newest Snakemake log in ``logdir``."""
+    from datetime import datetime
+
+    logs = sorted(logdir.glob("*.snakemake.log"))
+    if not logs:
+        return None
+    stamps = [datetime.strptime(ln.strip()[1:-1], "%a %b %d %H:%M:%S %Y")
+              for ln in logs[-1].read_text(errors="replace").splitlines()
+              if ln.startswith("[") and ln.strip().endswith("]") and len(ln.strip()) == 26]
+    return (len(logs), stamps[0], stamps[-1]) if stamps else None
 
 
 def main(argv=None) -> int:
