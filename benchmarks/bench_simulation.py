@@ -62,7 +62,9 @@ sim.run(rec)
 ds = rec.to_dataset(sim)
 t3 = time.perf_counter()
 print(t1 - t0, t2 - t1, t3 - t2, int(ds.attrs['n_steps']), float(ds.closure_time),
-      int(ds.attrs['tissue_from_cache']))
+      int(ds.attrs['tissue_from_cache']), flush=True)
+from woundheal.cli import end_of_process   # as the `woundheal` program ends
+end_of_process()
 """
 
 

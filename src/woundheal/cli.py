@@ -75,9 +75,28 @@ def main(argv=None) -> int:
     return 2
 
 
+def entry() -> int:
+    """The ``woundheal`` program: :func:`main`, then the exit without the interpreter's last
+    garbage-collector passes over the whole heap (numba's and xarray's objects; 0.2 s of a
+    default run's 1.6 s process, measured 2026-12-23). Not in :func:`main`, which tests and
+    other programs call in their own process."""
+    code = main()
+    end_of_process()
+    return code
+
+
+def end_of_process() -> None:
+    """Move every live object to the collector's permanent generation: a process that is about to
+    exit then skips the collections of its shutdown (the objects are freed by reference count
+    as usual). Call only as a program's last statement."""
+    import gc
+
+    gc.freeze()
+
+
 if __name__ == "__main__":  # pragma: no cover
     # `python -m woundheal.cli`: run the imported module's main, whose CLIError is the one the
     # subcommands raise (this file's __main__ copy has its own class)
-    from woundheal.cli import main as _main
+    from woundheal.cli import entry as _entry
 
-    sys.exit(_main())
+    sys.exit(_entry())

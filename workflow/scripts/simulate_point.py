@@ -14,3 +14,8 @@ run_point(snakemake.params.p, snakemake.params.replicates, snakemake.output,  # 
           log_path=snakemake.log[0], seed_base=snakemake.params.seed_base,  # noqa: F821
           common=snakemake.params.common, on_error=snakemake.params.on_error,  # noqa: F821
           tissue_cache=cache)
+
+# the job ends here: skip the collector's passes over the whole heap at exit (0.2 s a job)
+from woundheal.cli import end_of_process  # noqa: E402
+
+end_of_process()
