@@ -77,9 +77,9 @@ def main(argv=None) -> int:
 
 def entry() -> int:
     """The ``woundheal`` program: :func:`main`, then the exit without the interpreter's last
-    garbage-collector passes over the whole heap (numba's and xarray's objects; 0.2 s of a
-    default run's 1.6 s process, measured 2026-12-23). Not in :func:`main`, which tests and
-    other programs call in their own process."""
+    garbage-collector passes over the whole heap (numba's and xarray's objects: from the end of
+    main() to the process's exit 0.39 s without, 0.07 s with, median of 5 ``woundheal run``,
+    2026-12-23). Not in :func:`main`, which tests and other programs call in their own process."""
     code = main()
     end_of_process()
     return code

@@ -15,7 +15,7 @@ run_point(snakemake.params.p, snakemake.params.replicates, snakemake.output,  # 
           common=snakemake.params.common, on_error=snakemake.params.on_error,  # noqa: F821
           tissue_cache=cache)
 
-# the job ends here: skip the collector's passes over the whole heap at exit (0.2 s a job)
+# the job ends here: skip the collector's passes over the whole heap at exit (about 0.3 s)
 from woundheal.cli import end_of_process  # noqa: E402
 
 end_of_process()
