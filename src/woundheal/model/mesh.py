@@ -15,7 +15,7 @@ import numpy as np
 from numba import njit
 
 __all__ = ["build_adjacency", "find_pos", "vertex_degree", "boundary_structure", "MeshError",
-           "check_mesh", "WoundInfo"]
+           "check_mesh", "check_topology", "WoundInfo"]
 
 MAXVC = 6  # cells per vertex we can store (3 in a healthy mesh; 4 transiently is an error)
 
@@ -174,7 +174,7 @@ def check_mesh(cells, cell_n, x, y, alive, where: str = "") -> None:
     by a cell is alive."""
     from .geometry import cell_is_simple
 
-    msg = _check_topology(cells, cell_n, alive)
+    msg = check_topology(cells, cell_n, alive)
     if msg >= 0:
         kinds = {0: "a cell with fewer than 3 vertices", 1: "a dead vertex in a cell loop",
                  2: "an edge used twice in the same direction", 3: "an edge shared by 3+ cells",
@@ -189,7 +189,9 @@ def check_mesh(cells, cell_n, x, y, alive, where: str = "") -> None:
 
 
 @njit(cache=True)
-def _check_topology(cells, cell_n, alive):
+def check_topology(cells, cell_n, alive):
+    """The topology part of :func:`check_mesh`: -1 when every loop is sound, else
+    (code << 32) | cell, with the codes of :func:`check_mesh`."""
     nc = cell_n.shape[0]
     nv = alive.shape[0]
     # directed edge -> count, via a hash on (u, v)
@@ -213,8 +215,3 @@ def _check_topology(cells, cell_n, alive):
                 return 2 * (1 << 32) + i
             keys[key] = i
     return -1
-
-
-#: the topology kernel for callers outside this module: -1 when every loop is sound, else
-#: (code << 32) | cell, with the codes of :func:`check_mesh`
-check_topology = _check_topology
