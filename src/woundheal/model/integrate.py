@@ -98,6 +98,8 @@ def rigid_bond_step_ws(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, fnx
     fixed substrate skips the node update. The workspace arrays (``NodeWorkspace``) need no
     initial values except ``mark`` all False, which is restored on return."""
     nn = rx.shape[0]
+    # the blocks' initial values at the nodes that carry a bond, then the same accumulation as
+    # rigid_bond_step (in vertex order, so bit for bit)
     touched = np.empty(n_vert, np.int64)
     nt = 0
     for v in range(n_vert):
@@ -113,23 +115,7 @@ def rigid_bond_step_ws(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, fnx
             m22[j] = mu_s
             b1[j] = fnx[j]
             b2[j] = fny[j]
-        if l0[v] > L0_PIN:
-            dx = x[v] - rx[j]
-            dy = y[v] - ry[j]
-            d = math.sqrt(dx * dx + dy * dy)
-            nx_ = dx / d
-            ny_ = dy / d
-            fn = fx[v] * nx_ + fy[v] * ny_
-            m11[j] += mu * nx_ * nx_
-            m12[j] += mu * nx_ * ny_
-            m22[j] += mu * ny_ * ny_
-            b1[j] += fn * nx_
-            b2[j] += fn * ny_
-        else:
-            m11[j] += mu
-            m22[j] += mu
-            b1[j] += fx[v]
-            b2[j] += fy[v]
+    _blocks(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, mu, m11, m12, m22, b1, b2)
     for t in range(nt):
         j = touched[t]
         Vx[j] = 0.0
