@@ -13,8 +13,9 @@ import pytest
 
 from woundheal import Params, simulate
 
-#: substrate_margin = 30 um everywhere: the pins predate the default of 10 um, an approximation
-#: with its measured error in docs/accuracy.md ("Substrate margin")
+#: substrate_margin = 30 um (A07) everywhere, explicitly: the pins then hold whatever the default
+#: margin (smaller margins are an approximation with its measured error in docs/accuracy.md,
+#: "Substrate margin")
 M30 = dict(substrate_margin=30.0)
 CASES = {
     # the calibrated default to closure (T1s, purse-string switching, substrate every 10th frame)

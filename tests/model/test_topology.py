@@ -146,3 +146,25 @@ def test_random_topology_sequences_keep_invariants(seed, ops):
             _valid(st, f"op {q} extrude")
             topology.absorb_small_cells(st, A_min)
             _valid(st, f"op {q} absorb")
+
+
+def _hypot_cmp(dx, dy, L):
+    l = float(np.hypot(dx, dy))
+    return 1 if l > L else -1 if l < L else 0 if l == L else 2
+
+
+_coord = st_.one_of(st_.floats(-1e3, 1e3), st_.floats(allow_nan=True, allow_infinity=True),
+                    st_.sampled_from([0.0, -0.0, 1e-170, 1e160]))
+
+
+@settings(max_examples=3000, deadline=None)
+@given(_coord, _coord, st_.floats(-10.0, 10.0), st_.integers(-8, 8))
+def test_length_screen_decides_as_hypot(dx, dy, L, ulps):
+    """The squared-length screen of the refinement and T1 scans (_len_cmp) gives hypot's
+    comparison with the threshold in every case, lengths a few ulps from it included: it is
+    what keeps those scans bit for bit the code that called hypot on every edge."""
+    l = float(np.hypot(dx, dy))
+    near = float(np.nextafter(l, np.inf if ulps > 0 else -np.inf)) if np.isfinite(l) else L
+    for thr in (L, l, near, l * (1 + 1e-10), l * (1 - 1e-10)):
+        if np.isfinite(thr):
+            assert topology._len_cmp(dx, dy, thr) == _hypot_cmp(dx, dy, thr), (dx, dy, thr)

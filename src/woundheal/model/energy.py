@@ -42,6 +42,12 @@ def cell_forces(cells, cell_n, x, y, K, A0, Gamma, gamma, fx, fy):
     """Add -dE/dx of Eq. 1 (nN) to ``fx, fy``; returns the cell areas (um^2)."""
     nc = cell_n.shape[0]
     areas = np.zeros(nc)
+    # each edge's vector and length, computed once and used by both of its vertices (the same
+    # expressions as recomputing them per vertex, so bit for bit the same forces)
+    cmax = cells.shape[1]
+    ex = np.empty(cmax)
+    ey = np.empty(cmax)
+    le = np.empty(cmax)
     for i in range(nc):
         n = cell_n[i]
         if n == 0:
@@ -50,27 +56,33 @@ def cell_forces(cells, cell_n, x, y, K, A0, Gamma, gamma, fx, fy):
         per = 0.0
         for k in range(n):
             u = cells[i, k]
-            v = cells[i, (k + 1) % n]
+            v = cells[i, k + 1 if k + 1 < n else 0]
             a2 += x[u] * y[v] - x[v] * y[u]
             dx = x[v] - x[u]
             dy = y[v] - y[u]
-            per += math.sqrt(dx * dx + dy * dy)
+            l = math.sqrt(dx * dx + dy * dy)
+            per += l
+            ex[k] = dx
+            ey[k] = dy
+            le[k] = l
         A = 0.5 * a2
         areas[i] = A
         ca = 2.0 * K * (A - A0)
         cp = 2.0 * Gamma * per + gamma
         for k in range(n):
             u = cells[i, k]
-            vp = cells[i, (k - 1 + n) % n]
-            vn = cells[i, (k + 1) % n]
+            km = k - 1 if k > 0 else n - 1
+            vp = cells[i, km]
+            vn = cells[i, k + 1 if k + 1 < n else 0]
             dAx = 0.5 * (y[vn] - y[vp])
             dAy = 0.5 * (x[vp] - x[vn])
-            ex1 = x[u] - x[vp]
-            ey1 = y[u] - y[vp]
-            l1 = math.sqrt(ex1 * ex1 + ey1 * ey1)
-            ex2 = x[vn] - x[u]
-            ey2 = y[vn] - y[u]
-            l2 = math.sqrt(ex2 * ex2 + ey2 * ey2)
+            # the edges vp -> u and u -> vn
+            ex1 = ex[km]
+            ey1 = ey[km]
+            l1 = le[km]
+            ex2 = ex[k]
+            ey2 = ey[k]
+            l2 = le[k]
             # a zero-length edge (two coincident vertices) has no direction; it contributes no
             # perimeter gradient rather than a division by zero
             dPx = (ex1 / l1 if l1 > 0.0 else 0.0) - (ex2 / l2 if l2 > 0.0 else 0.0)

@@ -30,7 +30,7 @@ def cell_geometry(cells, cell_n, x, y):
         sy = 0.0
         for k in range(n):
             u = cells[i, k]
-            v = cells[i, (k + 1) % n]
+            v = cells[i, k + 1 if k + 1 < n else 0]
             cr = x[u] * y[v] - x[v] * y[u]
             a2 += cr
             sx += (x[u] + x[v]) * cr

@@ -97,7 +97,6 @@ def rigid_bond_step_ws(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, fnx
     other node takes the same expression with the blocks' initial values (mu_s I, b = F_j), and a
     fixed substrate skips the node update. The workspace arrays (``NodeWorkspace``) need no
     initial values except ``mark`` all False, which is restored on return."""
-    nn = rx.shape[0]
     # the blocks' initial values at the nodes that carry a bond, then the same accumulation as
     # rigid_bond_step (in vertex order, so bit for bit)
     touched = np.empty(n_vert, np.int64)
@@ -132,19 +131,30 @@ def rigid_bond_step_ws(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, fnx
     if substrate_moves:
         z = 0.0
         det0 = mu_s * mu_s - z * z
-        for j in range(nn):
-            if mark[j]:
-                rx[j] += Vx[j] * dt
-                ry[j] += Vy[j] * dt
-            elif not node_fixed[j] and not det0 <= 0.0:
-                vxj = (mu_s * fnx[j] - z * fny[j]) / det0
-                vyj = (mu_s * fny[j] - z * fnx[j]) / det0
-                rx[j] += vxj * dt
-                ry[j] += vyj * dt
+        if not det0 <= 0.0:
+            _sweep_free_nodes(rx, ry, fnx, fny, node_fixed, mark, mu_s, z, det0, dt)
+        for t in range(nt):
+            j = touched[t]
+            rx[j] += Vx[j] * dt
+            ry[j] += Vy[j] * dt
     for t in range(nt):
         mark[touched[t]] = False
     _project_onto_rods(n_vert, alive, bound, node, l0, x, y, rx, ry)
     return dmax
+
+
+@njit(cache=True)
+def _sweep_free_nodes(rx, ry, fnx, fny, node_fixed, mark, mu_s, z, det0, dt):
+    # every node computes the unbonded update and keeps it unless fixed or bonded (a select,
+    # not a branch, so the loop vectorises: the divisions dominate the substrate's node update)
+    for j in range(rx.shape[0]):
+        vxj = (mu_s * fnx[j] - z * fny[j]) / det0
+        vyj = (mu_s * fny[j] - z * fnx[j]) / det0
+        ux = rx[j] + vxj * dt
+        uy = ry[j] + vyj * dt
+        keep = node_fixed[j] | mark[j]
+        rx[j] = rx[j] if keep else ux
+        ry[j] = ry[j] if keep else uy
 
 
 @njit(cache=True)

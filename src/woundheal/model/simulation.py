@@ -250,7 +250,7 @@ class Simulation:
                                            tuple(int(c) for c in ec[q])))
                 st.t1_total += int(eu.size)
                 bs = topology.boundary(st)
-        if ip["A_extrude"] > 0:
+        if ip["A_extrude"] > 0 and topology.may_remove(st, ip["A_extrude"], self._last_areas):
             ext = topology.extrude_edge_cells(st, bs, ip["A_extrude"], self._last_areas)
             if ext:
                 for (c, a, nv, nb) in ext:

@@ -307,9 +307,10 @@ def lattice_spring_forces_rows(rx, ry, nx, ny, k_s, a, fx, fy, gE, gL, gR):
             _sum_interior(fx[b:b + nx], fy[b:b + nx], gE[0], gE[1], gL[prv, 0], gL[prv, 1],
                           gL[cur, 0], gL[cur, 1], gR[prv, 0], gR[prv, 1], gR[cur, 0], gR[cur, 1],
                           shd)
-        for i in range(nx):
-            if interior and 0 < i < nx - 1:
-                continue
+        # the nodes _sum_interior has not summed: the row's two ends, or all of a first or last row
+        n_edge = 2 if interior else nx
+        for q in range(n_edge):
+            i = q if not interior or q == 0 else nx - 1
             ax = 0.0
             ay = 0.0
             if i >= 1:

@@ -26,6 +26,32 @@ __all__ = ["subdivide_edges", "merge_vertices", "t1_transitions", "T1_INTERNAL",
 
 T1_INTERNAL, T1_WOUND_REMOVAL, T1_WOUND_INSERTION, T1_OUTER = 0, 1, 2, 3
 
+#: relative margin of the squared-length screens: far wider than the few ulps by which
+#: sqrt(dx^2 + dy^2) and hypot can differ, so a screen never decides a case hypot would not
+_SCREEN = 1e-9
+
+
+@njit(cache=True)
+def _len_cmp(dx, dy, L):
+    """Sign of hypot(dx, dy) - L (1, 0 or -1; 2 when unordered, a NaN), exactly as hypot decides
+    it, from the squared length where that is unambiguous (hypot, a library call, only for
+    lengths within 1e-9 of L)."""
+    d2 = dx * dx + dy * dy
+    L2 = L * L
+    # squares far from under- and overflow only (a subnormal square has lost its precision),
+    # and a threshold of the sign the squares assume
+    if L > 0.0 and 1e-280 < L2 < 1e280 and 1e-280 < d2 < 1e280:
+        if d2 > L2 * (1.0 + _SCREEN):
+            return 1
+        if d2 < L2 * (1.0 - _SCREEN):
+            return -1
+    l = math.hypot(dx, dy)
+    if l > L:
+        return 1
+    if l < L:
+        return -1
+    return 0 if l == L else 2
+
 
 @njit(cache=True)
 def _vc_remove(vc, vcn, v, c):
@@ -115,15 +141,17 @@ def subdivide_edges(cells, cell_n, vc, vcn, x, y, alive, vid, bound, node, l0, b
             if m >= max_new:
                 break
             u = cells[i, k]
-            v = cells[i, (k + 1) % n]
-            l = math.hypot(x[v] - x[u], y[v] - y[u])
+            k1 = k + 1 if k + 1 < n else 0
+            v = cells[i, k1]
             fl = edge_flag[i, k]
             if fl == 0 and u > v:
                 continue  # internal edge: take it once, from the cell where u < v
-            split = l > L_max
-            if not split and fl == 1 and l > L_seg:
+            dx = x[v] - x[u]
+            dy = y[v] - y[u]
+            split = _len_cmp(dx, dy, L_max) == 1
+            if not split and fl == 1 and _len_cmp(dx, dy, L_seg) == 1:
                 # a wound edge whose two neighbours along the wound are off this cell's segment
-                if edge_flag[i, (k - 1 + n) % n] != 1 and edge_flag[i, (k + 1) % n] != 1:
+                if edge_flag[i, k - 1 if k > 0 else n - 1] != 1 and edge_flag[i, k1] != 1:
                     split = True
             if split:
                 cu[m] = u
@@ -185,8 +213,8 @@ def merge_vertices(cells, cell_n, vc, vcn, x, y, alive, bound, node, n_vert, L_m
         n = cell_n[i]
         for k in range(n):
             u = cells[i, k]
-            v = cells[i, (k + 1) % n]
-            if math.hypot(x[v] - x[u], y[v] - y[u]) < thresh:
+            v = cells[i, k + 1 if k + 1 < n else 0]
+            if _len_cmp(x[v] - x[u], y[v] - y[u], thresh) < 0:
                 cand[nc_] = u
                 cand[nc_ + 1] = v
                 nc_ += 2
@@ -287,12 +315,13 @@ def t1_transitions(cells, cell_n, vc, vcn, x, y, alive, bound, node, n_vert, L_s
         n = cell_n[i]
         for k in range(n):
             u = cells[i, k]
-            v = cells[i, (k + 1) % n]
+            v = cells[i, k + 1 if k + 1 < n else 0]
             if edge_flag[i, k] == 0 and u > v:
                 continue
             if vcn[u] + (v_flag[u] > 0) != 3 or vcn[v] + (v_flag[v] > 0) != 3:
                 continue
-            if math.hypot(x[v] - x[u], y[v] - y[u]) >= L_star:
+            c = _len_cmp(x[v] - x[u], y[v] - y[u], L_star)
+            if c == 0 or c == 1:  # hypot >= L_star
                 continue
             if no_gap_junction and (v_flag[u] == 1) != (v_flag[v] == 1):
                 continue
@@ -495,6 +524,23 @@ def t1_step(st, L_star, mode, K, A0, Gamma, gamma, gamma_ps, bs=None, max_events
     return ev_u[:n], ev_v[:n], ev_k[:n], ev_c[:n]
 
 
+@njit(cache=True)
+def _any_small(cell_n, areas, A_screen):
+    for i in range(cell_n.shape[0]):
+        if cell_n[i] > 0 and areas[i] < A_screen:
+            return True
+    return False
+
+
+def may_remove(st, A_min, areas=None) -> bool:
+    """False when the screen of :func:`_removal_candidates` already rules out every cell, so
+    that neither :func:`extrude_edge_cells` nor :func:`absorb_small_cells` can remove one this
+    step (the common case, tested for once instead of in each)."""
+    if areas is None or areas.shape[0] != st.cell_n.shape[0]:
+        return True
+    return bool(_any_small(st.cell_n, areas, 2.0 * A_min))
+
+
 def _removal_candidates(st, A_min, areas=None):
     """Cells with a loop and a signed area in (0, ``A_min``) um^2, and the areas of all cells
     (None when the screen finds nothing). ``areas``: the areas from the last force evaluation,
@@ -502,7 +548,7 @@ def _removal_candidates(st, A_min, areas=None):
     cell (A <= 0: it went through zero within one step) is no candidate: the force evaluation
     reports it as an error rather than a removal hiding it."""
     if areas is not None and areas.shape[0] == st.cell_n.shape[0]:
-        if not np.any((st.cell_n > 0) & (areas < 2.0 * A_min)):
+        if not _any_small(st.cell_n, areas, 2.0 * A_min):
             return None, np.zeros(0, np.int64)
     A, _, _, _ = cell_geometry(st.cells, st.cell_n, st.x, st.y)
     return A, np.flatnonzero((st.cell_n > 0) & (A < A_min) & (A > 0.0))
