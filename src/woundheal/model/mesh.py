@@ -106,13 +106,13 @@ def boundary_structure(cells, cell_n, vc, vcn, x, y, n_vert, min_loop_area):
         n = cell_n[i]
         for k in range(n):
             u = cells[i, k]
-            v = cells[i, (k + 1) % n]
+            v = cells[i, k + 1 if k + 1 < n else 0]
             internal = False
             for t in range(min(tvcn[u], MAXVC)):
                 c = tvc[u, t]
                 if c != i:
-                    nn = cell_n[c]
-                    if cells[c, (tvp[u, t] - 1 + nn) % nn] == v:
+                    kp = tvp[u, t]  # u's slot in c; v precedes it there if the edge is shared
+                    if cells[c, kp - 1 if kp > 0 else cell_n[c] - 1] == v:
                         internal = True
             if not internal:
                 edge_flag[i, k] = 3  # boundary, kind decided below

@@ -15,7 +15,8 @@ import math
 import numpy as np
 from numba import njit, uint64
 
-__all__ = ["STREAM_UNBIND", "STREAM_BIND", "STREAM_SWITCH", "STREAM_POLARITY", "uniforms", "normals"]
+__all__ = ["STREAM_UNBIND", "STREAM_BIND", "STREAM_SWITCH", "STREAM_POLARITY", "uniforms", "adhesion_uniforms",
+           "normals"]
 
 STREAM_UNBIND, STREAM_BIND, STREAM_SWITCH, STREAM_POLARITY = 1, 2, 3, 4
 
@@ -48,6 +49,17 @@ def uniforms(seed, stream, step, ids):
         else:
             out[k] = (_key(seed, stream, step, ids[k]) >> uint64(11)) * (1.0 / 9007199254740992.0)
     return out
+
+
+@njit(cache=True)
+def adhesion_uniforms(seed, stream_off, stream_on, step, alive, vid, n):
+    """The unbinding and binding draws of one step: :func:`uniforms` of the streams
+    ``stream_off`` and ``stream_on`` for the ids ``vid[:n]`` of live vertex slots, -1 (no event)
+    for dead ones."""
+    ids = np.empty(n, np.int64)
+    for k in range(n):
+        ids[k] = vid[k] if alive[k] else -1
+    return uniforms(seed, stream_off, step, ids), uniforms(seed, stream_on, step, ids)
 
 
 @njit(cache=True)

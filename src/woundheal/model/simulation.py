@@ -30,7 +30,8 @@ from .integrate import (NodeWorkspace, QuasiStaticSubstrate, stability_limits, e
 from .motility import (active_forces, purse_string_edges, segment_curvatures,
                        update_modes_curvature, update_modes_stochastic, wound_segments)
 from .params import Params
-from .rng import STREAM_BIND, STREAM_POLARITY, STREAM_SWITCH, STREAM_UNBIND, normals, uniforms
+from .rng import (STREAM_BIND, STREAM_POLARITY, STREAM_SWITCH, STREAM_UNBIND, adhesion_uniforms,
+                  normals, uniforms)
 from .state import SimState
 from .substrate import (RowWorkspace, boundary_nodes, crop_lattice,
                         lattice_spring_forces_rows, lattice_springs, make_lattice, spring_forces)
@@ -92,6 +93,25 @@ MARGIN_A07 = 30.0  # um: the substrate margin of A07, whose lattice smaller marg
 class SimulationError(RuntimeError):
     """A run that went wrong: NaN, an inverted cell, a runaway displacement. The message names
     the step, the quantity and the parameters, and gives advice."""
+
+
+@njit(cache=True)
+def _open_areas(areas, cell_n):
+    """Set the areas of extruded cells (no loop) to inf in place; return the smallest area (NaN
+    if any area is NaN, as ``np.min``) and its first index."""
+    amin = np.inf
+    imin = 0
+    has_nan = False
+    for i in range(areas.shape[0]):
+        if cell_n[i] <= 0:
+            areas[i] = np.inf
+        a = areas[i]
+        if a != a:
+            has_nan = True
+        elif a < amin:
+            amin = a
+            imin = i
+    return (np.nan if has_nan else amin), imin
 
 
 def setup_substrate(st: SimState, p: Params, ip: dict) -> None:
@@ -169,6 +189,7 @@ class Simulation:
         # extrusion): see topology.extrude_edge_cells and topology.absorb_small_cells
         self.extrusion_events: list[tuple] = []
         self._last_areas = None
+        self._cell_ids = np.arange(st.n_cells)  # cells keep their rows (extruded ones too)
         self.bs = topology.boundary(st)
         self.initial_wound_area = self.wound_area(self.bs)
         if require_wound and not self.initial_wound_area > 0:
@@ -222,9 +243,8 @@ class Simulation:
         st, p, ip, rng = self.st, self.p, self.ip, self.rng
         n = st.n_vert
         # 1. adhesions (draws keyed on persistent vertex ids: see woundheal.model.rng)
-        ids = np.where(st.alive[:n], st.vid[:n], -1)
-        u_off = uniforms(self.dyn_seed, STREAM_UNBIND, st.step, ids)
-        u_on = uniforms(self.dyn_seed, STREAM_BIND, st.step, ids)
+        u_off, u_on = adhesion_uniforms(self.dyn_seed, STREAM_UNBIND, STREAM_BIND, st.step,
+                                        st.alive, st.vid, n)
         lat = st.lattice
         update_adhesions(st.alive, n, st.x, st.y, st.rx, st.ry, st.bound, st.node, st.l0,
                          st.bond_fx, st.bond_fy, u_off, u_on, self.p_off, self.p_on,
@@ -267,7 +287,7 @@ class Simulation:
         # 4. modes
         seg_cell, seg_start, seg_len, wlen = wound_segments(st.cells, st.cell_n, edge_flag, st.x, st.y)
         on_wound = wlen > 0
-        u_mode = uniforms(self.dyn_seed, STREAM_SWITCH, st.step, np.arange(st.n_cells))
+        u_mode = uniforms(self.dyn_seed, STREAM_SWITCH, st.step, self._cell_ids)
         if p.switching == "stochastic":
             update_modes_stochastic(st.mode, on_wound, self.p_switch, u_mode)
         else:
@@ -307,7 +327,7 @@ class Simulation:
             st.x[outer] = keep_x
             st.y[outer] = keep_y
         self.max_disp = dmax
-        if not np.isfinite(dmax):
+        if not math.isfinite(dmax):
             raise self._error("a vertex position became NaN or infinite",
                               "Reduce dt or check the parameters for extreme values.")
         if dmax > ip["max_step_displacement"]:
@@ -341,10 +361,9 @@ class Simulation:
         fy = np.zeros(cap)
         areas = cell_forces(st.cells, st.cell_n, st.x, st.y, ip["K"], ip["A0"], ip["Gamma"],
                             ip["gamma"], fx, fy)
-        areas = np.where(st.cell_n > 0, areas, np.inf)  # extruded cells have no loop
+        a_min, i = _open_areas(areas, st.cell_n)  # extruded cells have no loop: area inf
         self._last_areas = areas
-        if areas.min() <= 0.0:
-            i = int(np.argmin(areas))
+        if a_min <= 0.0:
             raise self._error(f"cell {i} inverted (area {areas[i]:.3g} um^2)",
                               "Cells collapse when forces outrun the time step: reduce dt, or "
                               "check gamma_ps, f_p and K. (Cells below extrude_area A0 are extruded "

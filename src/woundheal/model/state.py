@@ -10,6 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+from numba import njit
 
 from .mesh import build_adjacency
 from .substrate import Lattice
@@ -95,7 +96,7 @@ class SimState:
                                ("bond_fy", 0.0)):
                 setattr(self, name, _grow(getattr(self, name), cap, fill))
             self.rebuild_adjacency()
-        width = int(self.cell_n.max()) + max_cell_growth
+        width = _longest(self.cell_n) + max_cell_growth
         if width > self.cells.shape[1]:
             new = np.full((self.n_cells, max(width, int(self.cells.shape[1] * 1.5))), -1, np.int64)
             new[:, :self.cells.shape[1]] = self.cells
@@ -123,6 +124,16 @@ class SimState:
         import copy
 
         return copy.deepcopy(self)
+
+
+@njit(cache=True)
+def _longest(cell_n):
+    # cell_n.max() without numpy's per-call overhead (ensure_capacity runs three times a step)
+    m = cell_n[0] if cell_n.shape[0] else 0
+    for k in range(1, cell_n.shape[0]):
+        if cell_n[k] > m:
+            m = cell_n[k]
+    return m
 
 
 def _grow(a: np.ndarray, cap: int, fill=0):

@@ -469,6 +469,22 @@ def boundary(st, min_loop_area=1.0):
                               min_loop_area)
 
 
+@njit(cache=True)
+def _total(a):
+    t = 0
+    for k in range(a.shape[0]):
+        t += a[k]
+    return t
+
+
+@njit(cache=True)
+def _n_true(a, n):
+    t = 0
+    for k in range(n):
+        t += a[k]
+    return t
+
+
 def refine(st, L_max, L_min, L_star, bs=None, return_boundary=False):
     """Edge refinement (step 2 of Section 3.13): subdivide, then merge. Returns (n_split,
     n_merged), and with ``return_boundary`` also the boundary structure of the refined mesh
@@ -478,7 +494,7 @@ def refine(st, L_max, L_min, L_star, bs=None, return_boundary=False):
         bs = boundary(st)
     edge_flag, v_flag = bs[0], bs[1]
     L_seg = 2.0 * L_min
-    n_edges = int(st.cell_n.sum())
+    n_edges = _total(st.cell_n)
     st.ensure_capacity(n_edges, max_cell_growth=0)
     # the widest loop may grow by one vertex per edge split in it; make room generously
     st.ensure_capacity(0, max_cell_growth=8)
@@ -496,7 +512,7 @@ def refine(st, L_max, L_min, L_star, bs=None, return_boundary=False):
             v_flag = boundary(st)[1]
     n_merged = merge_vertices(st.cells, st.cell_n, st.vc, st.vcn, st.x, st.y, st.alive, st.bound,
                               st.node, st.n_vert, L_min, L_star, L_seg, v_flag)
-    compacted = st.n_vert > 1.5 * max(1, int(st.alive[:st.n_vert].sum())) + 64
+    compacted = st.n_vert > 1.5 * max(1, _n_true(st.alive, st.n_vert)) + 64
     if compacted:
         st.compact()
     if not return_boundary:
