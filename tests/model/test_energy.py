@@ -5,8 +5,9 @@ import numpy as np
 import pytest
 
 from woundheal.model import topology
-from woundheal.model.energy import (cell_energy, cell_forces, purse_string_energy, purse_string_forces,
-                              tissue_energy)
+from woundheal.model.energy import (cell_energy, cell_forces, cell_forces_centroids,
+                                   purse_string_energy, purse_string_forces, tissue_energy)
+from woundheal.model.geometry import cell_geometry
 from woundheal.model.motility import PS, purse_string_edges
 from woundheal.model.substrate import lattice_springs, make_lattice, spring_energy, spring_forces
 
@@ -41,6 +42,22 @@ def test_cell_forces_match_finite_differences(fixture, request):
     scale = np.abs(np.r_[gx, gy]).max()
     assert np.allclose(fx[idx], -gx, atol=1e-5 * scale, rtol=1e-5)
     assert np.allclose(fy[idx], -gy, atol=1e-5 * scale, rtol=1e-5)
+
+
+@pytest.mark.parametrize("fixture", ["three_cells", "holed_patch"])
+def test_cell_forces_centroids_is_cell_forces_and_cell_geometry_bit_for_bit(fixture, request):
+    """The step takes forces and centroids from one loop (cell_forces_centroids): the same
+    numbers as the two kernels it replaces, an extruded cell (empty loop) included."""
+    st = request.getfixturevalue(fixture)
+    st.cell_n[0] = 0
+    cap = st.x.shape[0]
+    f1 = [np.zeros(cap), np.zeros(cap)]
+    f2 = [np.zeros(cap), np.zeros(cap)]
+    a1 = cell_forces(st.cells, st.cell_n, st.x, st.y, K, A0, GAMMA, gamma, *f1)
+    a2, cx, cy = cell_forces_centroids(st.cells, st.cell_n, st.x, st.y, K, A0, GAMMA, gamma, *f2)
+    _, _, gx, gy = cell_geometry(st.cells, st.cell_n, st.x, st.y)
+    for got, want in ((a2, a1), (f2[0], f1[0]), (f2[1], f1[1]), (cx, gx), (cy, gy)):
+        assert np.array_equal(got, want)
 
 
 def test_tissue_energy_differs_from_eq1_by_constant(patch20):

@@ -18,8 +18,8 @@ from numba import njit
 
 from .geometry import cell_geometry
 
-__all__ = ["cell_energy", "cell_forces", "purse_string_energy", "purse_string_forces",
-           "tissue_energy"]
+__all__ = ["cell_energy", "cell_forces", "cell_forces_centroids", "purse_string_energy",
+           "purse_string_forces", "tissue_energy"]
 
 
 @njit(cache=True)
@@ -40,6 +40,23 @@ def tissue_energy(cells, cell_n, x, y, K, A0, Gamma, P0):
 @njit(cache=True)
 def cell_forces(cells, cell_n, x, y, K, A0, Gamma, gamma, fx, fy):
     """Add -dE/dx of Eq. 1 (nN) to ``fx, fy``; returns the cell areas (um^2)."""
+    none = np.empty(0)
+    return _cell_forces(cells, cell_n, x, y, K, A0, Gamma, gamma, fx, fy, False, none, none)
+
+
+@njit(cache=True)
+def cell_forces_centroids(cells, cell_n, x, y, K, A0, Gamma, gamma, fx, fy):
+    """:func:`cell_forces` and, from the same loop sums, the area centroids (um) that
+    :func:`woundheal.model.geometry.cell_geometry` computes, bit for bit: (areas, cx, cy)."""
+    nc = cell_n.shape[0]
+    cx = np.zeros(nc)
+    cy = np.zeros(nc)
+    areas = _cell_forces(cells, cell_n, x, y, K, A0, Gamma, gamma, fx, fy, True, cx, cy)
+    return areas, cx, cy
+
+
+@njit(cache=True)
+def _cell_forces(cells, cell_n, x, y, K, A0, Gamma, gamma, fx, fy, centroids, cx, cy):
     nc = cell_n.shape[0]
     areas = np.zeros(nc)
     # each edge's vector and length, computed once and used by both of its vertices (the same
@@ -54,10 +71,16 @@ def cell_forces(cells, cell_n, x, y, K, A0, Gamma, gamma, fx, fy):
             continue
         a2 = 0.0
         per = 0.0
+        sx = 0.0
+        sy = 0.0
         for k in range(n):
             u = cells[i, k]
             v = cells[i, k + 1 if k + 1 < n else 0]
-            a2 += x[u] * y[v] - x[v] * y[u]
+            cr = x[u] * y[v] - x[v] * y[u]
+            a2 += cr
+            if centroids:  # cell_geometry's sums
+                sx += (x[u] + x[v]) * cr
+                sy += (y[u] + y[v]) * cr
             dx = x[v] - x[u]
             dy = y[v] - y[u]
             l = math.sqrt(dx * dx + dy * dy)
@@ -67,6 +90,9 @@ def cell_forces(cells, cell_n, x, y, K, A0, Gamma, gamma, fx, fy):
             le[k] = l
         A = 0.5 * a2
         areas[i] = A
+        if centroids and a2 != 0.0:
+            cx[i] = sx / (3.0 * a2)
+            cy[i] = sy / (3.0 * a2)
         ca = 2.0 * K * (A - A0)
         cp = 2.0 * Gamma * per + gamma
         for k in range(n):

@@ -54,7 +54,8 @@ def rigid_bond_step(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, fnx, f
     m22 = np.full(nn, mu_s)
     b1 = fnx.copy()
     b2 = fny.copy()
-    _blocks(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, mu, m11, m12, m22, b1, b2)
+    ux, uy = _bond_directions(n_vert, alive, bound, node, l0, x, y, rx, ry)
+    _blocks(n_vert, alive, bound, node, l0, ux, uy, fx, fy, mu, m11, m12, m22, b1, b2)
     Vx = np.zeros(nn)
     Vy = np.zeros(nn)
     if substrate_moves:
@@ -114,7 +115,8 @@ def rigid_bond_step_ws(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, fnx
             m22[j] = mu_s
             b1[j] = fnx[j]
             b2[j] = fny[j]
-    _blocks(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, mu, m11, m12, m22, b1, b2)
+    ux, uy = _bond_directions(n_vert, alive, bound, node, l0, x, y, rx, ry)
+    _blocks(n_vert, alive, bound, node, l0, ux, uy, fx, fy, mu, m11, m12, m22, b1, b2)
     for t in range(nt):
         j = touched[t]
         Vx[j] = 0.0
@@ -125,7 +127,7 @@ def rigid_bond_step_ws(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, fnx
                 Vx[j] = (m22[j] * b1[j] - m12[j] * b2[j]) / det
                 Vy[j] = (m11[j] * b2[j] - m12[j] * b1[j]) / det
     # vertices (a bound vertex's node is marked)
-    dmax = _move_vertices(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, Vx, Vy, mu, dt,
+    dmax = _move_vertices(n_vert, alive, bound, node, l0, x, y, ux, uy, fx, fy, Vx, Vy, mu, dt,
                           bond_fx, bond_fy)
     # nodes: an unbonded free node solves (mu_s I) V = F_j, written as the 2 x 2 solve above
     if substrate_moves:
@@ -158,17 +160,32 @@ def _sweep_free_nodes(rx, ry, fnx, fny, node_fixed, mark, mu_s, z, det0, dt):
 
 
 @njit(cache=True)
-def _blocks(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, mu, m11, m12, m22, b1, b2):
+def _bond_directions(n_vert, alive, bound, node, l0, x, y, rx, ry):
+    """Unit vectors node -> vertex of the bound, unpinned vertices (the rods' directions before
+    the move; other entries unset)."""
+    ux = np.empty(n_vert)
+    uy = np.empty(n_vert)
+    for v in range(n_vert):
+        if not alive[v] or bound[v] == 0 or not l0[v] > L0_PIN:
+            continue
+        j = node[v]
+        dx = x[v] - rx[j]
+        dy = y[v] - ry[j]
+        d = math.sqrt(dx * dx + dy * dy)
+        ux[v] = dx / d
+        uy[v] = dy / d
+    return ux, uy
+
+
+@njit(cache=True)
+def _blocks(n_vert, alive, bound, node, l0, ux, uy, fx, fy, mu, m11, m12, m22, b1, b2):
     for v in range(n_vert):
         if not alive[v] or bound[v] == 0:
             continue
         j = node[v]
         if l0[v] > L0_PIN:
-            dx = x[v] - rx[j]
-            dy = y[v] - ry[j]
-            d = math.sqrt(dx * dx + dy * dy)
-            nx_ = dx / d
-            ny_ = dy / d
+            nx_ = ux[v]
+            ny_ = uy[v]
             fn = fx[v] * nx_ + fy[v] * ny_
             m11[j] += mu * nx_ * nx_
             m12[j] += mu * nx_ * ny_
@@ -231,7 +248,8 @@ class QuasiStaticSubstrate:
         m22 = np.zeros(n)
         b1 = np.zeros(n)
         b2 = np.zeros(n)
-        _blocks(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, mu, m11, m12, m22, b1, b2)
+        ux, uy = _bond_directions(n_vert, alive, bound, node, l0, x, y, rx, ry)
+        _blocks(n_vert, alive, bound, node, l0, ux, uy, fx, fy, mu, m11, m12, m22, b1, b2)
         fsx, fsy = self.spring_forces(rx, ry, r0x, r0y)
         rhs = np.empty(2 * n)
         rhs[0::2] = fsx + b1
@@ -260,7 +278,7 @@ class QuasiStaticSubstrate:
 
 
 @njit(cache=True)
-def _move_vertices(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, Vx, Vy, mu, dt, bond_fx,
+def _move_vertices(n_vert, alive, bound, node, l0, x, y, ux, uy, fx, fy, Vx, Vy, mu, dt, bond_fx,
                    bond_fy):
     """Move the vertices for given node velocities V: a bound vertex takes P V + (I - P) F / mu
     (P the projection on its rod; a pinned rod, P = I), an unbound one F / mu; the bond force on
@@ -275,11 +293,8 @@ def _move_vertices(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, Vx, Vy,
         else:
             j = node[v]
             if l0[v] > L0_PIN:
-                dx = x[v] - rx[j]
-                dy = y[v] - ry[j]
-                d = math.sqrt(dx * dx + dy * dy)
-                nx_ = dx / d
-                ny_ = dy / d
+                nx_ = ux[v]
+                ny_ = uy[v]
                 vn = Vx[j] * nx_ + Vy[j] * ny_
                 fn = fx[v] * nx_ + fy[v] * ny_
                 vx = vn * nx_ + (fx[v] - fn * nx_) / mu
@@ -326,7 +341,8 @@ def rigid_bond_move_given_nodes(n_vert, alive, bound, node, l0, x, y, rx, ry, fx
     and quasi-static substrates): bound vertices take P V + (I - P) F / mu, unbound F / mu; the
     bond force on the node P (F - mu V) is recorded; nodes and vertices move and bound vertices
     are projected back onto their rods. Returns the largest vertex displacement (um)."""
-    dmax = _move_vertices(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, Vx, Vy, mu, dt,
+    ux, uy = _bond_directions(n_vert, alive, bound, node, l0, x, y, rx, ry)
+    dmax = _move_vertices(n_vert, alive, bound, node, l0, x, y, ux, uy, fx, fy, Vx, Vy, mu, dt,
                           bond_fx, bond_fy)
     for j in range(rx.shape[0]):
         rx[j] += Vx[j] * dt

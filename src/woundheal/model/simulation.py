@@ -23,8 +23,8 @@ from numba import njit
 
 from . import topology
 from .adhesion import bind_all, step_probability, update_adhesions
-from .energy import cell_forces, purse_string_forces
-from .geometry import cell_geometry, cell_is_simple
+from .energy import cell_forces_centroids, purse_string_forces
+from .geometry import cell_is_simple
 from .integrate import (NodeWorkspace, QuasiStaticSubstrate, stability_limits, euler_move,
                         explicit_bond_forces, rigid_bond_move_given_nodes, rigid_bond_step_ws)
 from .motility import (active_forces, purse_string_edges, segment_curvatures,
@@ -359,8 +359,9 @@ class Simulation:
         cap = st.capacity
         fx = np.zeros(cap)
         fy = np.zeros(cap)
-        areas = cell_forces(st.cells, st.cell_n, st.x, st.y, ip["K"], ip["A0"], ip["Gamma"],
-                            ip["gamma"], fx, fy)
+        # the centroids (for the crawling bisectors) come from the same loop sums
+        areas, cx, cy = cell_forces_centroids(st.cells, st.cell_n, st.x, st.y, ip["K"], ip["A0"],
+                                              ip["Gamma"], ip["gamma"], fx, fy)
         a_min, i = _open_areas(areas, st.cell_n)  # extruded cells have no loop: area inf
         self._last_areas = areas
         if a_min <= 0.0:
@@ -375,7 +376,6 @@ class Simulation:
         if nps:
             purse_string_forces(pu, pv, nps, st.x, st.y, ip["gamma_ps"], fx, fy,
                                 p.cable_ends == "anchored")
-        _, _, cx, cy = cell_geometry(st.cells, st.cell_n, st.x, st.y)
         seg_cell, seg_start, seg_len, _ = seg
         if active:
             active_forces(st.cells, st.cell_n, st.vc, st.vcn, v_flag, st.mode, st.theta, st.bound,

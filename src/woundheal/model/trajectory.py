@@ -65,13 +65,15 @@ class Recorder:
         for new_id, L in enumerate(wound_loops):
             vv = loop_v[loop_id == L]
             px, py = st.x[vv], st.y[vv]
-            per += float(np.sum(np.hypot(np.roll(px, -1) - px, np.roll(py, -1) - py)))
-            cr = px * np.roll(py, -1) - np.roll(px, -1) * py
+            vn = np.concatenate((vv[1:], vv[:1]))  # each vertex's successor along the loop
+            qx, qy = st.x[vn], st.y[vn]  # np.roll(px, -1), np.roll(py, -1)
+            per += float(np.sum(np.hypot(qx - px, qy - py)))
+            cr = px * qy - qx * py
             a2 = cr.sum()
             area -= 0.5 * float(a2)
             if a2 != 0:
-                cxw += float(((px + np.roll(px, -1)) * cr).sum() / 3.0)
-                cyw += float(((py + np.roll(py, -1)) * cr).sum() / 3.0)
+                cxw += float(((px + qx) * cr).sum() / 3.0)
+                cyw += float(((py + qy) * cr).sum() / 3.0)
                 a_sum += a2
             wl_v.append(vv)
             wl_id.append(np.full(vv.size, new_id))
