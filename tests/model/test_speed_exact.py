@@ -26,6 +26,11 @@ CASES = {
     "explicit": dict(M30, reading="literal", integrator="explicit", explicit_substeps=40, t_max=0.3,
                      output_substrate=True),
     "quasistatic": dict(M30, substrate="quasistatic", t_max=1.2),
+    # paths the cases above never take: cell removals (absorptions, literal reading, fast
+    # self-propulsion), relaxation sub-steps, and pinned bonds (l0 = 0)
+    "removals_literal_v0_30": dict(M30, reading="literal", v0=30.0, k_p=1000.0, t_max=95.0),
+    "relax_substeps_2": dict(M30, relax_substeps=2, t_max=6.0),
+    "bind_snap": dict(M30, bind_snap=True, t_max=20.0),
 }
 
 PINS = {  # recorded on main at 7e877fa (the tissue build's sums in index order)
@@ -35,6 +40,10 @@ PINS = {  # recorded on main at 7e877fa (the tissue build's sums in index order)
     "quasistatic": "e67fcba704a9cc2062838bb7ece8c93cd66e948a4d576728db42655953694110",  # 20 steps, 0 T1s, 0 removals
     "rigid": "3682f3405b136c98a2255ed618eaac11387f70bd631da40453a0cf24919910b7",  # 100 steps, 0 T1s, 0 removals
     "t1_small_tissue": "7e36c5a20bb9c42b3fd10475e8d752ace2ddb50a09e166038458e06892aa2315",  # 334 steps, 5 T1s, 0 removals
+    # recorded on main at 75ec8ea (before the step's second round of exact speed-ups)
+    "removals_literal_v0_30": "810eb8cbc3035c64bfebdb3c4caa65573ac78aee23a23402081a121425ef3de5",  # 1584 steps, 126 T1s, 3 removals
+    "relax_substeps_2": "c8728075490fccf865aa27b12a8355dc35820047f556ddce1cec6e4ed2bc926c",  # 100 steps, 3 T1s, 0 removals
+    "bind_snap": "ea4baf400cb662209653dd4888530eb8a93b3fc3a60b6e1a6425ea74d73a5299",  # 334 steps, 4 T1s, 0 removals
 }
 
 

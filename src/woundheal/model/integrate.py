@@ -147,22 +147,28 @@ def rigid_bond_step_ws(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, fnx
 
 @njit(cache=True)
 def _sweep_free_nodes(rx, ry, fnx, fny, node_fixed, mark, mu_s, z, det0, dt):
-    # every node computes the unbonded update and keeps it unless fixed or bonded (a select,
-    # not a branch, so the loop vectorises: the divisions dominate the substrate's node update)
+    """Move every node that is neither fixed nor carries a bond (``mark``) by its velocity
+    (mu_s I) V = F_j over ``dt`` (hr; positions um, forces nN), written as the 2 x 2 solve of
+    a bonded node with off-diagonal ``z`` = 0 and ``det0`` = mu_s^2: the same operations as
+    that solve, so the same bits (0 * F is not dropped: it turns an infinite F into NaN and
+    -0.0 into +0.0 as the solve does). Every node computes the update and keeps the old
+    position where it must not move: a select rather than a branch, so the loop vectorises
+    (its divisions are most of the substrate's node update)."""
     for j in range(rx.shape[0]):
         vxj = (mu_s * fnx[j] - z * fny[j]) / det0
         vyj = (mu_s * fny[j] - z * fnx[j]) / det0
-        ux = rx[j] + vxj * dt
-        uy = ry[j] + vyj * dt
+        new_x = rx[j] + vxj * dt
+        new_y = ry[j] + vyj * dt
         keep = node_fixed[j] | mark[j]
-        rx[j] = rx[j] if keep else ux
-        ry[j] = ry[j] if keep else uy
+        rx[j] = rx[j] if keep else new_x
+        ry[j] = ry[j] if keep else new_y
 
 
 @njit(cache=True)
 def _bond_directions(n_vert, alive, bound, node, l0, x, y, rx, ry):
-    """Unit vectors node -> vertex of the bound, unpinned vertices (the rods' directions before
-    the move; other entries unset)."""
+    """Unit vectors node -> vertex (the rods' directions before the move) of the live, bound
+    vertices with ``l0 > L0_PIN``. Entries of other vertices are left unset (``np.empty``): the
+    callers read only those the same conditions select."""
     ux = np.empty(n_vert)
     uy = np.empty(n_vert)
     for v in range(n_vert):

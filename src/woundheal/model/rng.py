@@ -15,8 +15,8 @@ import math
 import numpy as np
 from numba import njit, uint64
 
-__all__ = ["STREAM_UNBIND", "STREAM_BIND", "STREAM_SWITCH", "STREAM_POLARITY", "uniforms", "adhesion_uniforms",
-           "normals"]
+__all__ = ["STREAM_UNBIND", "STREAM_BIND", "STREAM_SWITCH", "STREAM_POLARITY", "uniforms",
+           "adhesion_uniforms", "normals"]
 
 STREAM_UNBIND, STREAM_BIND, STREAM_SWITCH, STREAM_POLARITY = 1, 2, 3, 4
 
@@ -53,9 +53,9 @@ def uniforms(seed, stream, step, ids):
 
 @njit(cache=True)
 def adhesion_uniforms(seed, stream_off, stream_on, step, alive, vid, n):
-    """The unbinding and binding draws of one step: :func:`uniforms` of the streams
-    ``stream_off`` and ``stream_on`` for the ids ``vid[:n]`` of live vertex slots, -1 (no event)
-    for dead ones."""
+    """The unbinding and binding draws of one step, keyed on persistent vertex ids:
+    :func:`uniforms` of the streams ``stream_off`` and ``stream_on`` for the ids ``vid[:n]`` of
+    live vertex slots, -1 (no event) for dead ones (one call where the step made three)."""
     ids = np.empty(n, np.int64)
     for k in range(n):
         ids[k] = vid[k] if alive[k] else -1

@@ -97,8 +97,10 @@ class SimulationError(RuntimeError):
 
 @njit(cache=True)
 def _open_areas(areas, cell_n):
-    """Set the areas of extruded cells (no loop) to inf in place; return the smallest area (NaN
-    if any area is NaN, as ``np.min``) and its first index."""
+    """The cell areas of :func:`cell_forces` (um^2) with those of extruded cells (no loop) set
+    to inf, in place, so that no removal screen or inversion test sees them; returns the
+    smallest area (NaN if any is NaN, as ``np.min``) and its first index, for the inversion
+    test (one pass instead of np.where, min and argmin)."""
     amin = np.inf
     imin = 0
     has_nan = False

@@ -128,7 +128,8 @@ class SimState:
 
 @njit(cache=True)
 def _longest(cell_n):
-    # cell_n.max() without numpy's per-call overhead (ensure_capacity runs three times a step)
+    """The longest loop (cell_n.max(), 0 for no cells) without numpy's per-call overhead:
+    ensure_capacity runs three times a step."""
     m = cell_n[0] if cell_n.shape[0] else 0
     for k in range(1, cell_n.shape[0]):
         if cell_n[k] > m:

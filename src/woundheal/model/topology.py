@@ -33,11 +33,12 @@ _SCREEN = 1e-9
 
 @njit(cache=True)
 def _len_cmp(dx, dy, L):
-    """Sign of hypot(dx, dy) - L (1, 0 or -1; 2 when unordered, a NaN), exactly as hypot decides
-    it, from the squared length where that is unambiguous (hypot, a library call, only for
-    lengths within 1e-9 of L)."""
+    """Sign of hypot(dx, dy) - L (um): 1 longer, -1 shorter, 0 equal, 2 unordered (a NaN),
+    exactly as comparing hypot with L decides it. The squared length decides where that is
+    unambiguous; hypot, a library call, is left for lengths within 1e-9 of L, thresholds
+    L <= 0 and non-finite or out-of-range squares."""
     d2 = dx * dx + dy * dy
-    L2 = L * L
+    L2 = float(L) * L  # a float product even for an integer threshold (no integer overflow)
     # squares far from under- and overflow only (a subnormal square has lost its precision),
     # and a threshold of the sign the squares assume
     if L > 0.0 and 1e-280 < L2 < 1e280 and 1e-280 < d2 < 1e280:
@@ -471,6 +472,7 @@ def boundary(st, min_loop_area=1.0):
 
 @njit(cache=True)
 def _total(a):
+    """a.sum() of an integer array, without numpy's per-call overhead (refine runs every step)."""
     t = 0
     for k in range(a.shape[0]):
         t += a[k]
@@ -479,8 +481,9 @@ def _total(a):
 
 @njit(cache=True)
 def _n_true(a, n):
+    """Number of True among a[:n] (a[:n].sum() without numpy's per-call overhead)."""
     t = 0
-    for k in range(n):
+    for k in range(min(n, a.shape[0])):
         t += a[k]
     return t
 
@@ -549,9 +552,10 @@ def _any_small(cell_n, areas, A_screen):
 
 
 def may_remove(st, A_min, areas=None) -> bool:
-    """False when the screen of :func:`_removal_candidates` already rules out every cell, so
-    that neither :func:`extrude_edge_cells` nor :func:`absorb_small_cells` can remove one this
-    step (the common case, tested for once instead of in each)."""
+    """False when the screen of :func:`_removal_candidates` (areas below 2 ``A_min``, um^2)
+    already rules out every cell, so that neither :func:`extrude_edge_cells` nor
+    :func:`absorb_small_cells` can remove one this step: the common case, where the step then
+    skips both calls (each would repeat the screen and return nothing)."""
     if areas is None or areas.shape[0] != st.cell_n.shape[0]:
         return True
     return bool(_any_small(st.cell_n, areas, 2.0 * A_min))

@@ -65,8 +65,10 @@ class Recorder:
         for new_id, L in enumerate(wound_loops):
             vv = loop_v[loop_id == L]
             px, py = st.x[vv], st.y[vv]
-            vn = np.concatenate((vv[1:], vv[:1]))  # each vertex's successor along the loop
-            qx, qy = st.x[vn], st.y[vn]  # np.roll(px, -1), np.roll(py, -1)
+            # each vertex's successor along the loop, gathered once (the same values as
+            # np.roll(px, -1) at a fraction of its per-call cost)
+            vn = np.concatenate((vv[1:], vv[:1]))
+            qx, qy = st.x[vn], st.y[vn]
             per += float(np.sum(np.hypot(qx - px, qy - py)))
             cr = px * qy - qx * py
             a2 = cr.sum()
