@@ -13,6 +13,7 @@ with tyssue is given; otherwise the figure of ../shared/spec/reference-systems.m
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import re
 import resource
@@ -83,20 +84,34 @@ def fresh_default_run(cache: str, n: int = 3) -> list:
     return res
 
 
-def full_step_ms(p, n=100, warm=10):
-    """Mean wall time (ms) of ``Simulation.step`` at ``p`` (seed 0), after ``warm`` steps."""
+def full_step_ms(p, n=100, warm=10, blocks=5):
+    """Wall time (ms) of one ``Simulation.step`` at ``p`` (seed 0) after ``warm`` steps: the best
+    of ``blocks`` consecutive blocks of ``n / blocks`` steps (the mean of a block), so that a
+    moment of load on a shared machine does not set the number (Evolver's time is a best of
+    runs too)."""
     from woundheal.model.simulation import Simulation
 
     s = Simulation(p, 0)
     for _ in range(warm):
         s.step()
-    t = time.perf_counter()
-    for _ in range(n):
-        s.step()
-    return 1e3 * (time.perf_counter() - t) / n, s
+    m = max(1, n // blocks)
+    best = math.inf
+    for _ in range(blocks):
+        t = time.perf_counter()
+        for _ in range(m):
+            s.step()
+        best = min(best, (time.perf_counter() - t) / m)
+    return 1e3 * best, s
 
 
-def evolver_ms_per_eval(n_eval=100) -> float | None:
+def evolver_ms_per_eval(n_eval=100, runs=3) -> float | None:
+    """Surface Evolver's ``m 0; g`` on the 144-cell anchor patch (ms per iteration): the best of
+    ``runs`` runs of ``g n_eval``."""
+    times = [t for t in (_evolver_once(n_eval) for _ in range(runs)) if t is not None]
+    return min(times) if times else None
+
+
+def _evolver_once(n_eval) -> float | None:
     exe = shutil.which("evolver")
     gen = SHARED / "anchors" / "gen_fe.py"
     if exe is None or not gen.exists():
@@ -202,13 +217,15 @@ def main():
         simulate_cached = woundheal.simulate
         with tempfile.TemporaryDirectory() as cache:
             simulate_cached(Params(t_max=0.6), seed=0, tissue_cache=cache)
-            t0 = time.perf_counter()
-            ds = simulate_cached(Params(), seed=0, tissue_cache=cache)
-            wall = time.perf_counter() - t0
+            wall = math.inf
+            for _ in range(3):  # best of 3, as the single step below is a best of blocks
+                t0 = time.perf_counter()
+                ds = simulate_cached(Params(), seed=0, tissue_cache=cache)
+                wall = min(wall, time.perf_counter() - t0)
         n = int(ds.attrs["n_steps"])
         tsim = float(ds.time[-1])
         run_step = 1e3 * (wall - ds.attrs["tissue_time_s"]) / n
-        print(f"  one run (geometry recorded, tissue cached): {wall:.2f} s wall ({ds.attrs['tissue_time_s']:.2f} s "
+        print(f"  one run (geometry recorded, tissue cached; best of 3): {wall:.2f} s wall ({ds.attrs['tissue_time_s']:.2f} s "
               f"tissue), {n} steps, closed={bool(ds.attrs['closed'])}, t_end={tsim:.1f} min; "
               f"{run_step:.3f} ms per step averaged over the run (recording included)")
     print(f"  peak memory (this process so far): {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024:.0f} MiB")
@@ -244,11 +261,11 @@ def main():
             cell_forces(st.cells, st.cell_n, st.x, st.y, ip["K"], ip["A0"], ip["Gamma"], ip["gamma"], fx, fy)
         t_force = 1e3 * (time.perf_counter() - t) / 200
         print(f"  N={st.n_cells}: {st.n_vert} vertices, {st.rx.size} substrate nodes: cell forces {t_force:.3f} ms, "
-              f"full step (with substrate, adhesions, topology) {t_step:.3f} ms = "
+              f"full step (with substrate, adhesions, topology; best block of 5) {t_step:.3f} ms = "
               f"{1e3 * t_step / st.n_vert:.2f} us per vertex, {1e6 * t_step / st.rx.size:.1f} ns per node")
         if N == 150:
             if ev:
-                print(f"    Surface Evolver m 0; g on 144 cells / 336 vertices (measured now): {ev:.2f} ms -> "
+                print(f"    Surface Evolver m 0; g on 144 cells / 336 vertices (measured now, best of 3): {ev:.2f} ms -> "
                       f"Evolver / our full step {ev / t_step:.0f}x (goal >= 40x); Evolver / our cell "
                       f"forces {ev / t_force:.0f}x")
             else:

@@ -259,7 +259,16 @@ class RowWorkspace:
 def _sum_interior(fx, fy, eX, eY, lpX, lpY, lcX, lcY, rpX, rpY, rcX, rcY, shd):
     # the nodes 1 .. nx-2 of an interior row (fx, fy: the row's): all six springs, in
     # spring-list order (east in, east out, upper-left from below, own, upper-right from below,
-    # own), branch-free so the loop vectorises
+    # own). The springs from the row below are passed shifted by the parity (lp[i] is
+    # lpX[i + 1 - shd], rp[i - 1] is rpX[i - shd]) so that every index is provably
+    # non-negative: with a runtime offset in the index, numba's negative-index wraparound turns
+    # each load into a scalar one and the loop no longer vectorises
+    _sum_interior_shifted(fx, fy, eX, eY, lpX[1 - shd:], lpY[1 - shd:], lcX, lcY,
+                          rpX[1 - shd:], rpY[1 - shd:], rcX, rcY)
+
+
+@njit(cache=True, error_model="numpy")
+def _sum_interior_shifted(fx, fy, eX, eY, lpX, lpY, lcX, lcY, rpX, rpY, rcX, rcY):
     for i in range(1, fx.shape[0] - 1):
         ax = 0.0
         ay = 0.0
@@ -267,12 +276,12 @@ def _sum_interior(fx, fy, eX, eY, lpX, lpY, lcX, lcY, rpX, rpY, rcX, rcY, shd):
         ay -= eY[i - 1]
         ax += eX[i]
         ay += eY[i]
-        ax -= lpX[i + 1 - shd]
-        ay -= lpY[i + 1 - shd]
+        ax -= lpX[i]
+        ay -= lpY[i]
         ax += lcX[i]
         ay += lcY[i]
-        ax -= rpX[i - shd]
-        ay -= rpY[i - shd]
+        ax -= rpX[i - 1]
+        ay -= rpY[i - 1]
         ax += rcX[i]
         ay += rcY[i]
         fx[i] = ax

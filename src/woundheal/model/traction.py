@@ -194,12 +194,21 @@ def _dy(f, iy, ix, nyg, nxg, h):
 @njit(cache=True, error_model="numpy")
 def _se_row_interior(gx, gy, r, nxg, h, lam, mu, u):
     # the interior points of one interior grid row: _strain_energy's density, branch-free so it
-    # vectorises (the same operations per point; error_model numpy only drops the h = 0 check)
-    for ix in range(1, nxg - 1):
-        k = r + ix
-        exx = (gx[k + 1] - gx[k - 1]) / (2.0 * h)
-        eyy = (gy[k + nxg] - gy[k - nxg]) / (2.0 * h)
-        exy = 0.5 * ((gx[k + nxg] - gx[k - nxg]) / (2.0 * h) + (gy[k + 1] - gy[k - 1]) / (2.0 * h))
+    # vectorises (the same operations per point; error_model numpy only drops the h = 0 check).
+    # The row and its neighbours are passed as their own slices so that every index is
+    # provably non-negative: an index with a runtime offset (r + ix - nxg) makes numba emit a
+    # negative-index wraparound per load, which turns the vector loads into scalar ones
+    _se_row_points(gx[r:r + nxg], gx[r - nxg:r], gx[r + nxg:r + 2 * nxg], gy[r:r + nxg],
+                   gy[r - nxg:r], gy[r + nxg:r + 2 * nxg], h, lam, mu, u)
+
+
+@njit(cache=True, error_model="numpy")
+def _se_row_points(xc, xd, xu, yc, yd, yu, h, lam, mu, u):
+    # xc, xd, xu: gx on the row, the row below and the row above (likewise y)
+    for ix in range(1, xc.shape[0] - 1):
+        exx = (xc[ix + 1] - xc[ix - 1]) / (2.0 * h)
+        eyy = (yu[ix] - yd[ix]) / (2.0 * h)
+        exy = 0.5 * ((xu[ix] - xd[ix]) / (2.0 * h) + (yc[ix + 1] - yc[ix - 1]) / (2.0 * h))
         tr = exx + eyy
         u[ix] = 0.5 * lam * tr * tr + mu * (exx * exx + eyy * eyy + 2.0 * exy * exy)
 
