@@ -256,19 +256,13 @@ class RowWorkspace:
 
 
 @njit(cache=True, error_model="numpy")
-def _sum_interior(fx, fy, eX, eY, lpX, lpY, lcX, lcY, rpX, rpY, rcX, rcY, shd):
+def _sum_interior(fx, fy, eX, eY, lpX, lpY, lcX, lcY, rpX, rpY, rcX, rcY):
     # the nodes 1 .. nx-2 of an interior row (fx, fy: the row's): all six springs, in
     # spring-list order (east in, east out, upper-left from below, own, upper-right from below,
-    # own). The springs from the row below are passed shifted by the parity (lp[i] is
-    # lpX[i + 1 - shd], rp[i - 1] is rpX[i - shd]) so that every index is provably
-    # non-negative: with a runtime offset in the index, numba's negative-index wraparound turns
-    # each load into a scalar one and the loop no longer vectorises
-    _sum_interior_shifted(fx, fy, eX, eY, lpX[1 - shd:], lpY[1 - shd:], lcX, lcY,
-                          rpX[1 - shd:], rpY[1 - shd:], rcX, rcY)
-
-
-@njit(cache=True, error_model="numpy")
-def _sum_interior_shifted(fx, fy, eX, eY, lpX, lpY, lcX, lcY, rpX, rpY, rcX, rcY):
+    # own). The caller passes the springs from the row below shifted by the row's parity shd
+    # (lpX[i] is the row's lpX[i + 1 - shd], rpX[i - 1] its rpX[i - shd]), so that no index
+    # carries a runtime offset: numba's negative-index wraparound on such an index turns each
+    # load into a scalar one and the loop no longer vectorises
     for i in range(1, fx.shape[0] - 1):
         ax = 0.0
         ay = 0.0
@@ -313,9 +307,10 @@ def lattice_spring_forces_rows(rx, ry, nx, ny, k_s, a, fx, fy, gE, gL, gR):
                         gR[cur, 0, :n], gR[cur, 1, :n])
         interior = 0 < j < ny - 1 and nx > 2
         if interior:
-            _sum_interior(fx[b:b + nx], fy[b:b + nx], gE[0], gE[1], gL[prv, 0], gL[prv, 1],
-                          gL[cur, 0], gL[cur, 1], gR[prv, 0], gR[prv, 1], gR[cur, 0], gR[cur, 1],
-                          shd)
+            o = 1 - shd
+            _sum_interior(fx[b:b + nx], fy[b:b + nx], gE[0], gE[1], gL[prv, 0, o:],
+                          gL[prv, 1, o:], gL[cur, 0], gL[cur, 1], gR[prv, 0, o:], gR[prv, 1, o:],
+                          gR[cur, 0], gR[cur, 1])
         # the nodes _sum_interior has not summed: the row's two ends, or all of a first or last row
         n_edge = 2 if interior else nx
         for q in range(n_edge):

@@ -192,19 +192,12 @@ def _dy(f, iy, ix, nyg, nxg, h):
 
 
 @njit(cache=True, error_model="numpy")
-def _se_row_interior(gx, gy, r, nxg, h, lam, mu, u):
+def _se_row_interior(xc, xd, xu, yc, yd, yu, h, lam, mu, u):
     # the interior points of one interior grid row: _strain_energy's density, branch-free so it
     # vectorises (the same operations per point; error_model numpy only drops the h = 0 check).
-    # The row and its neighbours are passed as their own slices so that every index is
-    # provably non-negative: an index with a runtime offset (r + ix - nxg) makes numba emit a
-    # negative-index wraparound per load, which turns the vector loads into scalar ones
-    _se_row_points(gx[r:r + nxg], gx[r - nxg:r], gx[r + nxg:r + 2 * nxg], gy[r:r + nxg],
-                   gy[r - nxg:r], gy[r + nxg:r + 2 * nxg], h, lam, mu, u)
-
-
-@njit(cache=True, error_model="numpy")
-def _se_row_points(xc, xd, xu, yc, yd, yu, h, lam, mu, u):
-    # xc, xd, xu: gx on the row, the row below and the row above (likewise y)
+    # xc, xd, xu: gx on the row, the row below and the row above (likewise y), each its own
+    # slice, so that no index carries a runtime offset: numba's negative-index wraparound on
+    # such an index (r + ix - nxg) turns each load into a scalar one
     for ix in range(1, xc.shape[0] - 1):
         exx = (xc[ix + 1] - xc[ix - 1]) / (2.0 * h)
         eyy = (yu[ix] - yd[ix]) / (2.0 * h)
@@ -224,7 +217,9 @@ def _strain_energy(ux, uy, tri, w, nyg, nxg, h, lam, mu, h_s):
     for iy in range(nyg):
         interior = 0 < iy < nyg - 1 and nxg > 2
         if interior:
-            _se_row_interior(gx, gy, iy * nxg, nxg, h, lam, mu, u)
+            r = iy * nxg
+            _se_row_interior(gx[r:r + nxg], gx[r - nxg:r], gx[r + nxg:r + 2 * nxg],
+                             gy[r:r + nxg], gy[r - nxg:r], gy[r + nxg:r + 2 * nxg], h, lam, mu, u)
         for ix in range(nxg):
             if interior and 0 < ix < nxg - 1:
                 tot += u[ix]
