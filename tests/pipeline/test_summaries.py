@@ -108,3 +108,40 @@ def test_model_failure_can_stop_the_workflow(tmp_path, monkeypatch):
     run_point(TINY, [0], [tmp_path / "rec.nc"])
     with xr.open_dataset(tmp_path / "rec.nc") as ds:
         assert int(ds.attrs["failed"]) == 1 and "folded" in ds.attrs["error"]
+
+
+def _point_summary(path, reps, n_t, offset):
+    """A synthetic point summary: a scalar and an int per replicate, a series on ``n_t`` times."""
+    reps = np.asarray(reps)
+    ds = xr.Dataset(
+        dict(closure_time=("replicate", offset + reps.astype(float)),
+             n_t1=("replicate", (10 * offset + reps).astype(np.int64)),
+             ts_area=(("replicate", "t"), offset + reps[:, None] + np.arange(n_t)[None, :] / 10)),
+        coords=dict(replicate=reps, t=0.6 * np.arange(n_t)))
+    path.parent.mkdir(parents=True, exist_ok=True)
+    ds.to_netcdf(path)
+    return path
+
+
+def test_figure_summary_places_every_row(tmp_path):
+    """Rows of several points, interleaved and with replicate subsets, land in their own cells,
+    series of different lengths padded with NaN (the figure stacks whole points per block)."""
+    a = _point_summary(tmp_path / "ra" / "summary.nc", [0, 1, 2], 4, 100)
+    b = _point_summary(tmp_path / "rb" / "summary.nc", [0, 1], 6, 200)
+    rows = [("ra", 1.0, 0), ("rb", 2.0, 1), ("ra", 1.0, 2), ("rb", 2.0, 0), ("ra", 1.0, 1)]
+    table = pd.DataFrame([dict(figure="x", sweep="S", dims="k_p", k_p=k, replicate=r, run_id=rid)
+                          for rid, k, r in rows])
+    ds = summarize_figure([a, b], table)["S"]
+    assert ds["closure_time"].dims == ("k_p", "replicate") and ds.sizes["t"] == 6
+    for rid, k, r in rows:
+        cell = ds.sel(k_p=k, replicate=r)
+        off = 100 if rid == "ra" else 200
+        assert float(cell["closure_time"]) == off + r
+        assert float(cell["n_t1"]) == 10 * off + r
+        series = cell["ts_area"].values
+        n_t = 4 if rid == "ra" else 6
+        np.testing.assert_array_equal(series[:n_t], off + r + np.arange(n_t) / 10)
+        assert np.isnan(series[n_t:]).all()
+        assert str(ds["run_id"].sel(k_p=k).values) == rid
+    # the cell no row fills (k_p = 2, replicate 2) is missing, not borrowed from another point
+    assert np.isnan(float(ds["closure_time"].sel(k_p=2.0, replicate=2)))

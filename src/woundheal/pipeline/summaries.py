@@ -218,18 +218,29 @@ def summarize_figure(inputs, table, out=None, series_dt: float = 0.6):
                 raise FileNotFoundError(f"no summary or trajectory given for run {rid}")
             parts = [summarize_run(p, series_dt).expand_dims(replicate=[k]) for k, p in sorted(files.items())]
             cache[rid] = xr.concat(parts, dim="replicate", join="outer", combine_attrs="drop_conflicts")
+        # replicates missing from a point's summary raise KeyError, as a table/summary mismatch
         return cache[rid].sel(replicate=rep)
 
     result = {}
     for sname, g in df.groupby("sweep", sort=False):
         spec = g["dims"].iloc[0] if "dims" in g else ""
         dims = [d for d in spec.split(",") if d] if isinstance(spec, str) else []
+        # one piece per block of consecutive rows of one point (its replicates, in row order):
+        # xarray's cost is per piece, and a point's replicates already share their axes
+        rids, reps = g["run_id"].tolist(), g["replicate"].astype(int).tolist()
         pieces = []
-        for _, row in g.iterrows():
-            s = point(row["run_id"], int(row["replicate"]))
+        start = 0
+        while start < len(rids):
+            stop = start
+            while stop < len(rids) and rids[stop] == rids[start]:
+                stop += 1
+            rid = rids[start]
+            s = point(rid, reps[start:stop])
             s = s.drop_vars([c for c in s.coords if c not in ("t",)], errors="ignore")
-            s = s.assign(run_id=xr.Variable((), str(row["run_id"])))
+            s = s.rename_dims(replicate="row")
+            s = s.assign(run_id=xr.Variable(("row",), np.array([str(rid)] * (stop - start))))
             pieces.append(s)
+            start = stop
         stacked = xr.concat(pieces, dim="row", join="outer", combine_attrs="drop_conflicts")
         coords = {"replicate": ("row", g["replicate"].astype(int).to_numpy())}
         for d in dims:
