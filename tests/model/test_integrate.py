@@ -75,7 +75,7 @@ def test_quasistatic_substrate_is_in_equilibrium_where_unbound():
 def test_rigid_bond_step_ws_is_bit_identical_to_rigid_bond_step(moves):
     """The allocation-free step (only bonded nodes assembled) reproduces rigid_bond_step bit for
     bit, with shared nodes, pinned bonds (l0 = 0), fixed nodes and dead vertices, twice in a row
-    (the workspace's marks are cleared)."""
+    (the workspace's marks and slots are cleared)."""
     from woundheal.model.integrate import NodeWorkspace, rigid_bond_step_ws
 
     rng = np.random.default_rng(4)
@@ -101,9 +101,8 @@ def test_rigid_bond_step_ws_is_bit_identical_to_rigid_bond_step(moves):
             if ws is None:
                 d.append(rigid_bond_step(*args))
             else:
-                d.append(rigid_bond_step_ws(*args, ws.m11, ws.m12, ws.m22, ws.b1, ws.b2, ws.Vx,
-                                            ws.Vy, ws.mark))
-                assert not ws.mark.any()
+                d.append(rigid_bond_step_ws(*args, ws.slot, ws.mark))
+                assert not ws.mark.any() and (ws.slot == -1).all()
         out.append((x, y, rx, ry, bfx, bfy, d))
     for a, b in zip(out[0][:6], out[1][:6]):
         assert np.array_equal(a.view(np.int64), b.view(np.int64))

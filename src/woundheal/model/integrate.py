@@ -72,18 +72,14 @@ def rigid_bond_step(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, fnx, f
 
 
 class NodeWorkspace:
-    """Node-sized scratch arrays of :func:`rigid_bond_step_ws`, allocated once per lattice (a step
-    then allocates nothing node-sized). ``mark`` must be all False between steps (the kernel
-    clears what it set)."""
+    """Node-sized scratch of :func:`rigid_bond_step_ws`, allocated once per lattice (a step then
+    allocates nothing node-sized): ``slot`` (-1 between steps) maps a node that carries a bond
+    to its row in the step's compact block arrays, ``mark`` (False between steps) flags the same
+    nodes for the free-node sweep; the kernel restores both. ``fnx, fny``: the spring forces on
+    the nodes (nN), reused by every step."""
 
     def __init__(self, n_nodes: int):
-        self.m11 = np.empty(n_nodes)
-        self.m12 = np.empty(n_nodes)
-        self.m22 = np.empty(n_nodes)
-        self.b1 = np.empty(n_nodes)
-        self.b2 = np.empty(n_nodes)
-        self.Vx = np.empty(n_nodes)
-        self.Vy = np.empty(n_nodes)
+        self.slot = np.full(n_nodes, -1, np.int32)
         self.mark = np.zeros(n_nodes, np.bool_)
         self.fnx = np.zeros(n_nodes)
         self.fny = np.zeros(n_nodes)
@@ -91,43 +87,53 @@ class NodeWorkspace:
 
 @njit(cache=True)
 def rigid_bond_step_ws(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, fnx, fny, node_fixed,
-                       mu, mu_s, substrate_moves, dt, bond_fx, bond_fy,
-                       m11, m12, m22, b1, b2, Vx, Vy, mark):
+                       mu, mu_s, substrate_moves, dt, bond_fx, bond_fy, slot, mark):
     """:func:`rigid_bond_step` without node-sized temporaries, bit for bit the same arithmetic:
-    the 2 x 2 blocks are assembled and solved only at nodes that carry a bond (``mark``), every
-    other node takes the same expression with the blocks' initial values (mu_s I, b = F_j), and a
-    fixed substrate skips the node update. The workspace arrays (``NodeWorkspace``) need no
-    initial values except ``mark`` all False, which is restored on return."""
-    # the blocks' initial values at the nodes that carry a bond, then the same accumulation as
-    # rigid_bond_step (in vertex order, so bit for bit)
+    the 2 x 2 blocks live in arrays with one row per node that carries a bond (numbered in
+    the order the vertices first reach them, ``slot``), every other node takes the same
+    expression with the blocks' initial values (mu_s I, b = F_j), and a fixed substrate skips
+    the node update. The compact rows keep the per-vertex loops off the node-sized arrays: on a
+    large lattice (10,000 cells, 828,000 nodes) each of their scattered reads would miss the
+    cache. ``slot`` (int32, all -1) and ``mark`` (all False) are restored on return."""
+    # a row per node that carries a bond, with the blocks' initial values; vs[v] is the row of
+    # bound vertex v's node (the accumulation below is rigid_bond_step's, in vertex order)
     touched = np.empty(n_vert, np.int64)
+    vs = np.empty(n_vert, np.int64)
     nt = 0
     for v in range(n_vert):
         if not alive[v] or bound[v] == 0:
             continue
         j = node[v]
-        if not mark[j]:
+        s = slot[j]
+        if s < 0:
+            s = nt
+            slot[j] = s
             mark[j] = True
             touched[nt] = j
             nt += 1
-            m11[j] = mu_s
-            m12[j] = 0.0
-            m22[j] = mu_s
-            b1[j] = fnx[j]
-            b2[j] = fny[j]
-    ux, uy = _bond_directions(n_vert, alive, bound, node, l0, x, y, rx, ry)
-    _blocks(n_vert, alive, bound, node, l0, ux, uy, fx, fy, mu, m11, m12, m22, b1, b2)
+        vs[v] = s
+    m11 = np.full(nt, mu_s)
+    m12 = np.zeros(nt)
+    m22 = np.full(nt, mu_s)
+    b1 = np.empty(nt)
+    b2 = np.empty(nt)
     for t in range(nt):
-        j = touched[t]
-        Vx[j] = 0.0
-        Vy[j] = 0.0
-        if substrate_moves and not node_fixed[j]:
-            det = m11[j] * m22[j] - m12[j] * m12[j]
+        b1[t] = fnx[touched[t]]
+        b2[t] = fny[touched[t]]
+    ux, uy = _bond_directions(n_vert, alive, bound, node, l0, x, y, rx, ry)
+    _blocks(n_vert, alive, bound, vs, l0, ux, uy, fx, fy, mu, m11, m12, m22, b1, b2)
+    Vx = np.zeros(nt)
+    Vy = np.zeros(nt)
+    if substrate_moves:
+        for t in range(nt):
+            if node_fixed[touched[t]]:
+                continue
+            det = m11[t] * m22[t] - m12[t] * m12[t]
             if not det <= 0.0:
-                Vx[j] = (m22[j] * b1[j] - m12[j] * b2[j]) / det
-                Vy[j] = (m11[j] * b2[j] - m12[j] * b1[j]) / det
-    # vertices (a bound vertex's node is marked)
-    dmax = _move_vertices(n_vert, alive, bound, node, l0, x, y, ux, uy, fx, fy, Vx, Vy, mu, dt,
+                Vx[t] = (m22[t] * b1[t] - m12[t] * b2[t]) / det
+                Vy[t] = (m11[t] * b2[t] - m12[t] * b1[t]) / det
+    # vertices (rows through vs)
+    dmax = _move_vertices(n_vert, alive, bound, vs, l0, x, y, ux, uy, fx, fy, Vx, Vy, mu, dt,
                           bond_fx, bond_fy)
     # nodes: an unbonded free node solves (mu_s I) V = F_j, written as the 2 x 2 solve above
     if substrate_moves:
@@ -137,10 +143,12 @@ def rigid_bond_step_ws(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, fnx
             _sweep_free_nodes(rx, ry, fnx, fny, node_fixed, mark, mu_s, z, det0, dt)
         for t in range(nt):
             j = touched[t]
-            rx[j] += Vx[j] * dt
-            ry[j] += Vy[j] * dt
+            rx[j] += Vx[t] * dt
+            ry[j] += Vy[t] * dt
     for t in range(nt):
-        mark[touched[t]] = False
+        j = touched[t]
+        mark[j] = False
+        slot[j] = -1
     _project_onto_rods(n_vert, alive, bound, node, l0, x, y, rx, ry)
     return dmax
 

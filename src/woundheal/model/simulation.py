@@ -322,7 +322,7 @@ class Simulation:
                 dmax = max(dmax, rigid_bond_step_ws(
                     st.n_vert, st.alive, st.bound, st.node, st.l0, st.x, st.y, st.rx, st.ry, fx, fy,
                     fnx, fny, st.node_fixed, ip["mu"], ip["mu_s"], self.substrate_moves, ip["dt"],
-                    st.bond_fx, st.bond_fy, w.m11, w.m12, w.m22, w.b1, w.b2, w.Vx, w.Vy, w.mark))
+                    st.bond_fx, st.bond_fy, w.slot, w.mark))
         else:
             dmax = self._explicit_substeps(bs)
         if p.pin_outer:
