@@ -59,14 +59,7 @@ def rigid_bond_step(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, fnx, f
     Vx = np.zeros(nn)
     Vy = np.zeros(nn)
     if substrate_moves:
-        for j in range(nn):
-            if node_fixed[j]:
-                continue
-            det = m11[j] * m22[j] - m12[j] * m12[j]
-            if det <= 0.0:
-                continue
-            Vx[j] = (m22[j] * b1[j] - m12[j] * b2[j]) / det
-            Vy[j] = (m11[j] * b2[j] - m12[j] * b1[j]) / det
+        _solve_blocks(m11, m12, m22, b1, b2, node_fixed, Vx, Vy)
     return rigid_bond_move_given_nodes(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, Vx,
                                        Vy, mu, dt, bond_fx, bond_fy)
 
@@ -125,13 +118,7 @@ def rigid_bond_step_ws(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, fnx
     Vx = np.zeros(nt)
     Vy = np.zeros(nt)
     if substrate_moves:
-        for t in range(nt):
-            if node_fixed[touched[t]]:
-                continue
-            det = m11[t] * m22[t] - m12[t] * m12[t]
-            if not det <= 0.0:
-                Vx[t] = (m22[t] * b1[t] - m12[t] * b2[t]) / det
-                Vy[t] = (m11[t] * b2[t] - m12[t] * b1[t]) / det
+        _solve_blocks(m11, m12, m22, b1, b2, node_fixed[touched[:nt]], Vx, Vy)
     # vertices (rows through vs)
     dmax = _move_vertices(n_vert, alive, bound, vs, l0, x, y, ux, uy, fx, fy, Vx, Vy, mu, dt,
                           bond_fx, bond_fy)
@@ -151,6 +138,20 @@ def rigid_bond_step_ws(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, fnx
         slot[j] = -1
     _project_onto_rods(n_vert, alive, bound, node, l0, x, y, rx, ry)
     return dmax
+
+
+@njit(cache=True)
+def _solve_blocks(m11, m12, m22, b1, b2, fixed, Vx, Vy):
+    """Node velocities V (um/hr) from the 2 x 2 blocks (mu_s I + mu sum_a P_a) V = b, one per
+    row; rows that are ``fixed`` or whose determinant is not positive keep the zero in Vx, Vy.
+    One solve for the reference and the compact kernel, so both take the same bits."""
+    for r in range(m11.shape[0]):
+        if fixed[r]:
+            continue
+        det = m11[r] * m22[r] - m12[r] * m12[r]
+        if not det <= 0.0:
+            Vx[r] = (m22[r] * b1[r] - m12[r] * b2[r]) / det
+            Vy[r] = (m11[r] * b2[r] - m12[r] * b1[r]) / det
 
 
 @njit(cache=True)

@@ -5,6 +5,7 @@ a figure's points stacked into one Dataset per sweep with the swept keys as dime
 :func:`woundheal.io.netcdf.write_summary`)."""
 from __future__ import annotations
 
+import itertools
 import json
 import math
 import time
@@ -211,7 +212,7 @@ def summarize_figure(inputs, table, out=None, series_dt: float = 0.6):
             with xr.open_dataset(f) as d:
                 cache[f.parent.name] = d.load()
 
-    def point(rid, rep):
+    def point(rid, reps):
         if rid not in cache:
             files = runs_by_id.get(rid)
             if not files:
@@ -219,7 +220,7 @@ def summarize_figure(inputs, table, out=None, series_dt: float = 0.6):
             parts = [summarize_run(p, series_dt).expand_dims(replicate=[k]) for k, p in sorted(files.items())]
             cache[rid] = xr.concat(parts, dim="replicate", join="outer", combine_attrs="drop_conflicts")
         # replicates missing from a point's summary raise KeyError, as a table/summary mismatch
-        return cache[rid].sel(replicate=rep)
+        return cache[rid].sel(replicate=reps)
 
     result = {}
     for sname, g in df.groupby("sweep", sort=False):
@@ -227,20 +228,15 @@ def summarize_figure(inputs, table, out=None, series_dt: float = 0.6):
         dims = [d for d in spec.split(",") if d] if isinstance(spec, str) else []
         # one piece per block of consecutive rows of one point (its replicates, in row order):
         # xarray's cost is per piece, and a point's replicates already share their axes
-        rids, reps = g["run_id"].tolist(), g["replicate"].astype(int).tolist()
         pieces = []
-        start = 0
-        while start < len(rids):
-            stop = start
-            while stop < len(rids) and rids[stop] == rids[start]:
-                stop += 1
-            rid = rids[start]
-            s = point(rid, reps[start:stop])
+        rows = zip(g["run_id"].tolist(), g["replicate"].astype(int).tolist())
+        for rid, block in itertools.groupby(rows, key=lambda r: r[0]):
+            reps = [rep for _, rep in block]
+            s = point(rid, reps)
             s = s.drop_vars([c for c in s.coords if c not in ("t",)], errors="ignore")
             s = s.rename_dims(replicate="row")
-            s = s.assign(run_id=xr.Variable(("row",), np.array([str(rid)] * (stop - start))))
+            s = s.assign(run_id=xr.Variable(("row",), np.array([str(rid)] * len(reps))))
             pieces.append(s)
-            start = stop
         stacked = xr.concat(pieces, dim="row", join="outer", combine_attrs="drop_conflicts")
         coords = {"replicate": ("row", g["replicate"].astype(int).to_numpy())}
         for d in dims:
