@@ -46,6 +46,31 @@ def test_trajectory_layout_and_units(short_run, tmp_path):
     xr.testing.assert_identical(back.drop_attrs(), ds.drop_attrs())
 
 
+@pytest.mark.parametrize("compression", ["integers", "all", "none"])
+def test_compression_is_lossless_and_touches_only_its_arrays(short_run, tmp_path, compression):
+    import netCDF4
+
+    from woundheal.model.cli import COMPRESSION_CHOICES
+    from woundheal.model.trajectory import COMPRESSION
+
+    assert tuple(COMPRESSION) == COMPRESSION_CHOICES
+    p = tmp_path / "run.nc"
+    write(short_run, p, compression)
+    xr.testing.assert_identical(read(p).drop_attrs(), short_run.drop_attrs())
+    with netCDF4.Dataset(p) as nc:
+        zlib = {k: bool(v.filters()["zlib"]) for k, v in nc.variables.items() if v.ndim >= 2}
+    kinds = {k: short_run[k].dtype.kind for k in zlib}
+    assert "f" in kinds.values() and "i" in kinds.values()
+    want = {"integers": lambda k: k in "iub", "all": lambda k: True, "none": lambda k: False}[compression]
+    assert zlib == {k: want(kind) for k, kind in kinds.items()}
+
+
+def test_unknown_compression_is_refused_before_writing(short_run, tmp_path):
+    with pytest.raises(ValueError, match="compression must be one of integers, all, none"):
+        write(short_run, tmp_path / "run.nc", "zstd")
+    assert not list(tmp_path.iterdir())
+
+
 def test_rerun_is_bit_identical(short_run):
     again = woundheal.simulate(Params(t_max=3.0, output_substrate=True), seed=7)
     xr.testing.assert_identical(again.drop_attrs(), short_run.drop_attrs())

@@ -82,6 +82,8 @@ def test_snakemake_stops_naming_the_key(tmp_path):
     (lambda c: c.update(batch_size=0), "batch_size = 0: out of range, allowed >= 1 (replicates of"),
     (lambda c: c.update(series_dt=-1), "series_dt = -1: out of range, allowed > 0"),
     (lambda c: c.update(scale="huge"), "scale = 'huge': must be one of paper, quick, tiny, ci"),
+    (lambda c: c.update(trajectory_compression="zstd"),
+     "trajectory_compression = 'zstd': must be one of integers, all, none"),
     (lambda c: c["seeds"].update(base="x"), "seeds/base = 'x': must be integer, >= 0"),
     (lambda c: c["figures"]["fig3"]["sweeps"]["AB"].update(replicates=5000),
      "figures/fig3/sweeps/AB/replicates = 5000: out of range, allowed [1, 1000]"),
@@ -94,7 +96,7 @@ def test_snakemake_stops_naming_the_key(tmp_path):
     (lambda c: c.update(tracker={"options": {"dark_fraction": 2}}),
      "tracker/options/dark_fraction = 2: out of range, allowed [0, 1]"),
     (lambda c: c.pop("seeds"), "config: required key 'seeds' is missing"),
-], ids=["unknown-top", "batch_size", "series_dt", "scale", "seed-type", "replicates", "unknown-nested",
+], ids=["unknown-top", "batch_size", "series_dt", "scale", "compression", "seed-type", "replicates", "unknown-nested",
         "unknown-figure", "fps", "unknown-video-key", "unknown-video-option", "tracker-range", "required"])
 def test_schema_message_names_key_and_range(mutate, message):
     cfg = _raw()

@@ -33,6 +33,12 @@ def test_run_point_writes_each_replicate_with_its_seed(point_runs):
     assert not list(d.glob("*.tmp-*"))
 
 
+def test_run_point_refuses_an_unknown_compression_before_running(tmp_path):
+    with pytest.raises(ValueError, match="compression must be one of"):
+        run_point(TINY, [0], [tmp_path / "rep0.nc"], compression="zip")
+    assert not list(tmp_path.iterdir())
+
+
 def test_summarize_point_and_figure_from_trajectories(point_runs, tmp_path):
     d, outs = point_runs
     summarize_point(outs, d / "summary.nc")

@@ -163,6 +163,11 @@ properties:
     minimum: 1
     default: 5
   replicates_default: {type: integer, minimum: 1, default: 5}
+  trajectory_compression:
+    description: which 2-D arrays of the trajectories are zlib-compressed (woundheal.model.trajectory.COMPRESSION)
+    type: string
+    enum: [integers, all, none]
+    default: integers
   on_simulation_error:
     description: record a run the model cannot complete as failed and go on, or stop
     type: string

@@ -26,6 +26,9 @@ def add_subparser(sub) -> None:
     p.add_argument("--out", required=True, metavar="RUN.nc", help="trajectory file to write "
                    "(checked writable before the run; written to a temporary name, then renamed)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--compression", choices=COMPRESSION_CHOICES, default="integers",
+                   help="zlib-compress the 2-D integer arrays only (default: the float arrays "
+                        "shrink 25-30 %% for ten times the write time), every 2-D array, or none")
     p.add_argument("--tissue-cache", metavar="DIR", default=None,
                    help="folder of cached initial tissues (bit-identical to a fresh build; default "
                         "$WOUNDHEAL_CACHE/tissues or ~/.cache/woundheal/tissues)")
@@ -37,6 +40,8 @@ def add_subparser(sub) -> None:
     q.set_defaults(func=_params)
 
 
+#: the keys of woundheal.model.trajectory.COMPRESSION (not imported here: it loads numba)
+COMPRESSION_CHOICES = ("integers", "all", "none")
 SEED_MAX = 2**63 - 1  # stored as a 64-bit integer in the trajectory and the summaries
 
 
@@ -100,7 +105,7 @@ def _run(args) -> int:
         return 1
     if not args.quiet and sys.stderr.isatty():
         sys.stderr.write("\n")
-    write(ds, args.out)
+    write(ds, args.out, args.compression)
     tc = float(ds.closure_time)
     closed = "closed at t_c = %.1f min" % tc if ds.attrs["closed"] else (
         "not closed by t_max = %.0f min (censored)" % params.t_max)

@@ -36,7 +36,7 @@ def failed_run(params, seed: int, rid: str, replicate: int, error: BaseException
 
 def run_point(params_dict: Mapping, replicates: Iterable[int], out_paths: Iterable, seeds=None,
               log_path=None, seed_base: int = DEFAULT_SEED_BASE, common: bool = True,
-              on_error: str = "record", tissue_cache=None) -> list[Path]:
+              on_error: str = "record", tissue_cache=None, compression: str = "integers") -> list[Path]:
     """Simulate several replicates of one parameter point in this process, one netCDF each.
 
     ``params_dict``: Params overrides (scene switches included); ``replicates``: replicate
@@ -50,7 +50,8 @@ def run_point(params_dict: Mapping, replicates: Iterable[int], out_paths: Iterab
     :func:`failed_run` in its place and goes on; ``"stop"`` raises. Any other exception (a bug)
     always raises. ``tissue_cache``: folder of cached initial tissues (``woundheal.model.tissue_cache``:
     replicate k of every point that shares the tissue parameters starts from the same tissue, so
-    it is built once); None builds every tissue."""
+    it is built once); None builds every tissue. ``compression``: what the trajectory files
+    compress (:data:`woundheal.model.trajectory.COMPRESSION`)."""
     if on_error not in ("record", "stop"):
         raise ValueError(f"on_error must be 'record' or 'stop', got {on_error!r}")
     replicates, out_paths = list(replicates), [Path(p) for p in out_paths]
@@ -62,8 +63,10 @@ def run_point(params_dict: Mapping, replicates: Iterable[int], out_paths: Iterab
         t_import = time.perf_counter()
         from ..model.params import Params
         from ..model.simulation import simulate
-        from ..model.trajectory import write
+        from ..model.trajectory import COMPRESSION, write
 
+        if compression not in COMPRESSION:  # before any replicate runs
+            raise ValueError(f"compression must be one of {', '.join(COMPRESSION)}; got {compression!r}")
         params = Params.from_dict(dict(params_dict))
         rid = run_id(params_dict)
         log.info("run %s: %d replicate(s) %s, imports %.2f s; params %s", rid, len(replicates),
@@ -85,7 +88,7 @@ def run_point(params_dict: Mapping, replicates: Iterable[int], out_paths: Iterab
                 log.error("run %s rep %d (seed %d) failed: %s: %s", rid, rep, seed, type(e).__name__, e)
                 if on_error == "stop":
                     raise
-                write(failed_run(params, seed, rid, rep, e), out)
+                write(failed_run(params, seed, rid, rep, e), out, compression)
                 log.info("rep %d recorded as failed -> %s", rep, out)
                 continue
             except Exception as e:
@@ -93,7 +96,7 @@ def run_point(params_dict: Mapping, replicates: Iterable[int], out_paths: Iterab
                 raise
             ds.attrs["run_id"] = rid
             ds.attrs["replicate"] = int(rep)
-            write(ds, out)
+            write(ds, out, compression)
             tc = float(ds["closure_time"])
             log.info("rep %d done: %s, %d steps, %.1f s wall", rep,
                      f"t_c = {tc:.1f} min" if math.isfinite(tc) else "censored (not closed by t_max)",
