@@ -5,8 +5,10 @@
 For each size N (wound radius R = 15, 30, 60 um at 150, 1,000, 10,000 cells, and R = 15 sqrt(N/150)
 otherwise) this builds the tissue (timed), then times 50 full steps (20 at 10,000 cells) and
 prints vertices, substrate nodes, the build time and the step's cost per vertex and per node.
-``--run-big`` also runs the largest size to closure (the goal: < 2 min with the build). The
-figure shows ms per step against cells and against substrate nodes on log-log axes with the
+``--run-big`` also runs the largest size to closure or t_max (the goal: < 2 min with the build);
+``--closing-radius 15`` then also builds and runs the largest size with that wound radius (the
+default scene does not close a 60 um wound within its 6-hr cap at any size above 150 cells:
+A/A0 is still above 0.9 there, docs/pipeline.md). The figure shows ms per step against cells and against substrate nodes on log-log axes with the
 linear references through the smallest size.
 """
 from __future__ import annotations
@@ -25,6 +27,8 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--sizes", default="150,1000,10000")
     ap.add_argument("--run-big", action="store_true", help="run the largest size to closure")
+    ap.add_argument("--closing-radius", type=float, default=None, metavar="R",
+                    help="with --run-big: also build and run the largest size with wound radius R um")
     ap.add_argument("--out", default=str(REPO / "docs" / "figures" / "scaling.png"))
     ap.add_argument("--replot", action="store_true",
                     help="redraw the figure from the measurements saved beside it (.csv)")
@@ -62,11 +66,11 @@ def main():
               f"{1e3 * ms / st.n_vert:.2f} us per vertex, {1e6 * ms / st.rx.size:.1f} ns per node",
               flush=True)
         if args.run_big and N == max(sizes):
-            t = time.perf_counter()
-            sim.run()
-            run = time.perf_counter() - t
-            print(f"    to closure: {run:.1f} s for {sim.st.step} steps (closed {sim.closed}, t_c = "
-                  f"{sim.closure_time:.1f} min); build + run {build + run:.1f} s (goal < 120 s)")
+            run_to_closure(sim, build, R)
+            if args.closing_radius is not None:
+                t = time.perf_counter()
+                big = Simulation(Params(N=N, R=args.closing_radius, output_geometry=False), 0)
+                run_to_closure(big, time.perf_counter() - t, args.closing_radius)
     c0, v0, n0, _, m0 = rows[0]
     for c, v, nn, b, m in rows[1:]:
         print(f"  {c0} -> {c} cells: step x{m / m0:.1f} for cells x{c / c0:.1f}, vertices x{v / v0:.1f}, "
@@ -79,6 +83,16 @@ def main():
         for r in rows:
             fh.write(",".join(f"{v:g}" for v in r) + "\n")
     plot(rows, args.out, load)
+
+
+def run_to_closure(sim, build, R):
+    t = time.perf_counter()
+    sim.run()
+    run = time.perf_counter() - t
+    frac = sim.wound_area(sim.bs) / sim.initial_wound_area
+    print(f"    R = {R:g} um to closure: {run:.1f} s for {sim.st.step} steps (closed {sim.closed}, "
+          f"t_c = {sim.closure_time:.1f} min, A/A0 at the end {frac:.3f}); build {build:.1f} s + run "
+          f"= {build + run:.1f} s (goal < 120 s)", flush=True)
 
 
 def plot(rows, out, load):

@@ -66,6 +66,51 @@ def test_trajectory_bit_identical(case):
         f"trajectory of case {case} ({CASES[case]}) changed: a change meant to be exact is not")
 
 
+def _fire_move_numpy(vx, vy, fx, fy, x, y, n, mix, reset, one_minus_alpha, alpha_vn, fn, dt,
+                     max_move):
+    # the expressions tissue.fire_minimize used before its kernel
+    if mix:
+        vx[:n] = one_minus_alpha * vx[:n] + alpha_vn * fx[:n] / fn
+        vy[:n] = one_minus_alpha * vy[:n] + alpha_vn * fy[:n] / fn
+    elif reset:
+        vx[:n] = 0.0
+        vy[:n] = 0.0
+    vx[:n] += fx[:n] * dt
+    vy[:n] += fy[:n] * dt
+    dx = vx[:n] * dt
+    dy = vy[:n] * dt
+    d = np.hypot(dx, dy)
+    sc = np.where(d > max_move, max_move / np.maximum(d, 1e-300), 1.0)
+    x[:n] += dx * sc
+    y[:n] += dy * sc
+
+
+@pytest.mark.parametrize("scale", [1e-3, 0.0495, 0.05, 0.0505, 1.0, 1e200])
+@pytest.mark.parametrize("mix, reset", [(True, False), (False, True), (False, False)])
+def test_fire_move_kernel_is_the_numpy_update_bit_for_bit(scale, mix, reset):
+    """The FIRE kernel skips hypot where a move is surely shorter than max_move: moves at, just
+    below and just above the cap, huge, NaN, signed zeros and the untouched tail n..end."""
+    from woundheal.model.tissue import _fire_move
+
+    rng = np.random.default_rng(int(scale * 1e4) % 2**32 + 7 * mix + 3 * reset)
+    m = 4000
+    arrays = [rng.standard_normal(m) * scale for _ in range(6)]
+    arrays[0][::97] = np.nan
+    arrays[2][::89] = -0.0
+    arrays[3][::83] = np.inf
+    # moves of exactly 0.99 max_move and max_move (dt = 1: the move is v + F)
+    arrays[0][5], arrays[1][5], arrays[2][5], arrays[3][5] = 0.0, 0.0, 0.99 * 0.05, 0.0
+    arrays[0][6], arrays[1][6], arrays[2][6], arrays[3][6] = 0.0, 0.0, 0.05, 0.0
+    a = [v.copy() for v in arrays]
+    b = [v.copy() for v in arrays]
+    args = (m - 100, mix, reset, 0.9, 0.37, 1.3, 1.0, 0.05)
+    with np.errstate(all="ignore"):
+        _fire_move_numpy(*a, *args)
+    _fire_move(*b, *args)
+    for u, v in zip(a, b):
+        assert u.tobytes() == v.tobytes()
+
+
 if __name__ == "__main__":  # print the hashes (to pin them on a reference commit)
     for c in sorted(CASES):
         ds = simulate(Params(**CASES[c]), seed=1)

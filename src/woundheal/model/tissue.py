@@ -308,6 +308,58 @@ def _dot2(ax, ay, bx, by, n):
     return s
 
 
+@njit(cache=True)
+def _fire_forces(fx, fy, n, Fs):
+    """Scale the first n forces by 1/Fs in place (as ``fx /= Fs``)."""
+    for i in range(n):
+        fx[i] /= Fs
+        fy[i] /= Fs
+
+
+@njit(cache=True)
+def _fire_fmax(fx, fy, n):
+    """sqrt(max_i fx_i^2 + fy_i^2) over the first n entries (NaN if any is NaN, as np.max)."""
+    m = -np.inf
+    for i in range(n):
+        q = fx[i] * fx[i] + fy[i] * fy[i]
+        if q > m or q != q:
+            m = q
+            if q != q:
+                break
+    return math.sqrt(m)
+
+
+@njit(cache=True)
+def _fire_move(vx, vy, fx, fy, x, y, n, mix, reset, one_minus_alpha, alpha_vn, fn, dt, max_move):
+    """One FIRE velocity update and capped move of the first n vertices, element by element the
+    numpy expressions it replaced (the same operations in the same order, so the same bits):
+    v = (1 - alpha) v + (alpha |v|) F / |F| when ``mix``, v = 0 when ``reset``; then v += F dt
+    and x += v dt, shortened to ``max_move`` (um) where longer. The length of a move is
+    computed with ``hypot`` (as np.hypot) only where it can exceed ``max_move``: below 0.99
+    max_move in dx^2 + dy^2 (whose rounding is far inside 1 %), hypot gives a length below
+    max_move as well, so skipping it changes no bit."""
+    q_safe = (0.99 * max_move) ** 2
+    for i in range(n):
+        if mix:
+            vx[i] = one_minus_alpha * vx[i] + alpha_vn * fx[i] / fn
+            vy[i] = one_minus_alpha * vy[i] + alpha_vn * fy[i] / fn
+        elif reset:
+            vx[i] = 0.0
+            vy[i] = 0.0
+        vx[i] += fx[i] * dt
+        vy[i] += fy[i] * dt
+        dx = vx[i] * dt
+        dy = vy[i] * dt
+        if dx * dx + dy * dy <= q_safe:
+            x[i] += dx * 1.0
+            y[i] += dy * 1.0
+            continue
+        d = math.hypot(dx, dy)
+        sc = max_move / d if d > max_move else 1.0
+        x[i] += dx * sc
+        y[i] += dy * sc
+
+
 def fire_minimize(st: SimState, ip: dict, wound=None, max_iter: int = 3000, f_tol: float = 0.5,
                   refine_every: int = 25, t1: bool = True, max_move: float = 0.05) -> tuple[float, int]:
     """Minimise the Eq. 1 energy with FIRE (Bitzek et al. 2006), no substrate and no activity.
@@ -352,8 +404,8 @@ def fire_minimize(st: SimState, ip: dict, wound=None, max_iter: int = 3000, f_to
         fx = np.zeros(st.capacity)
         fy = np.zeros(st.capacity)
         cell_forces(st.cells, st.cell_n, st.x, st.y, ip["K"], ip["A0"], ip["Gamma"], ip["gamma"], fx, fy)
-        fx /= Fs
-        fy /= Fs
+        n = st.n_vert
+        _fire_forces(fx, fy, n, Fs)
         if wv.size:
             # keep only the component along the curve (radial projection keeps them on it)
             r = np.hypot(st.x[wv], st.y[wv])
@@ -364,35 +416,28 @@ def fire_minimize(st: SimState, ip: dict, wound=None, max_iter: int = 3000, f_to
             vr = vx[wv] * ux + vy[wv] * uy
             vx[wv] -= vr * ux
             vy[wv] -= vr * uy
-        n = st.n_vert
-        fmax = float(np.sqrt(np.max(fx[:n] ** 2 + fy[:n] ** 2))) * Fs
+        fmax = _fire_fmax(fx, fy, n) * Fs
         if fmax < f_tol:
             break
         P = _dot2(fx, fy, vx, vy, n)
+        mix = False
+        one_minus_alpha = alpha_vn = fn = 0.0
         if P > 0:
             vn = math.sqrt(_dot2(vx, vy, vx, vy, n))
             fn = math.sqrt(_dot2(fx, fy, fx, fy, n))
-            if fn > 0:
-                vx[:n] = (1 - alpha) * vx[:n] + alpha * vn * fx[:n] / fn
-                vy[:n] = (1 - alpha) * vy[:n] + alpha * vn * fy[:n] / fn
+            # the mix uses alpha before this iteration's update of it
+            mix = fn > 0
+            one_minus_alpha, alpha_vn = 1 - alpha, alpha * vn
             n_pos += 1
             if n_pos > 5:
                 dt = min(dt * 1.1, dt_max)
                 alpha *= 0.99
         else:
-            vx[:n] = 0.0
-            vy[:n] = 0.0
             dt *= 0.5
             alpha = alpha0
             n_pos = 0
-        vx[:n] += fx[:n] * dt
-        vy[:n] += fy[:n] * dt
-        dx = vx[:n] * dt
-        dy = vy[:n] * dt
-        d = np.hypot(dx, dy)
-        sc = np.where(d > max_move, max_move / np.maximum(d, 1e-300), 1.0)
-        st.x[:n] += dx * sc
-        st.y[:n] += dy * sc
+        _fire_move(vx, vy, fx, fy, st.x, st.y, n, mix, not P > 0, one_minus_alpha, alpha_vn, fn,
+                   dt, max_move)
         if wv.size:
             _project(st, wound, wv)
     return fmax, it
