@@ -29,7 +29,8 @@ on_simulation_error: record
 replicates_default: 5   # spec section 0: 5 where the paper gives no count
 # zlib on the trajectories' 2-D integer arrays only (cell loops, bound nodes: tenfold smaller for
 # a few ms); `all` also compresses the float arrays (displacements, positions): 25-30 % less disk
-# for ten times the write time (about 0.4 s more per run, docs/pipeline.md); `none`
+# for ten times the write time (about 0.4 s more per run, docs/pipeline.md); `none`. Changing it
+# reruns nothing: it applies to the runs made after
 trajectory_compression: integers
 
 # overrides of the Params defaults (paper Table 1) for every run; empty = the paper's values

@@ -23,6 +23,11 @@ def test_tiny_fig1(tiny_run):
     with xr.open_dataset(runs[0]) as ds:
         assert ds.attrs["run_id"] == runs[0].parent.name
         assert int(ds.attrs["seed"]) == seed_for({}, 0)
+    import netCDF4
+
+    with netCDF4.Dataset(runs[0]) as nc:  # trajectory_compression: integers (config/config.yaml)
+        floats = [v for v in nc.variables.values() if v.ndim >= 2 and v.dtype.kind == "f"]
+        assert floats and not any(v.filters()["zlib"] for v in floats)
     s = read_summary(res / "fig1" / "summary.nc")
     assert set(s) == {"G", "G_inset", "CF", "G__literal"}
     g = s["G"]
@@ -35,6 +40,9 @@ def test_tiny_fig1(tiny_run):
 def test_second_invocation_has_nothing_to_do(tiny_run):
     wd, _ = tiny_run
     r = snakemake(wd, "-n", "--config", "scale=tiny", "--", "fig1")
+    assert "Nothing to be done" in r.stdout + r.stderr
+    # how trajectories are stored is not what they hold: changing it reruns nothing
+    r = snakemake(wd, "-n", "--config", "scale=tiny", "trajectory_compression=all", "--", "fig1")
     assert "Nothing to be done" in r.stdout + r.stderr
 
 

@@ -27,7 +27,6 @@ for (_start, _stop), _ids in CHUNKS.items():
             seed_base=int(SEEDS["base"]),
             common=bool(SEEDS.get("common", True)),
             on_error=config.get("on_simulation_error", "record"),
-            compression=config.get("trajectory_compression", "integers"),
         log:
             f"results/logs/simulate/{{run_id}}.{_tag}.log",
         benchmark:

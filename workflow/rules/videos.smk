@@ -49,7 +49,6 @@ if VIDEO_RUN:
             seed_base=int(SEEDS["base"]),
             common=bool(SEEDS.get("common", True)),
             on_error=config.get("on_simulation_error", "record"),
-            compression=config.get("trajectory_compression", "integers"),
         log:
             "results/logs/videos/simulate/{run_id}.log",
         benchmark:
