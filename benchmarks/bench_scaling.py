@@ -8,8 +8,9 @@ prints vertices, substrate nodes, the build time and the step's cost per vertex 
 ``--run-big`` also runs the largest size to closure or t_max (the goal: < 2 min with the build);
 ``--closing-radius 15`` then also builds and runs the largest size with that wound radius (the
 default scene does not close a 60 um wound within its 6-hr cap at any size above 150 cells:
-A/A0 is still above 0.9 there, docs/pipeline.md). The figure shows ms per step against cells and against substrate nodes on log-log axes with the
-linear references through the smallest size.
+A/A0 is still above 0.9 there, docs/pipeline.md). The figure shows ms per step against cells
+and against substrate nodes on log-log axes with the linear references through the smallest
+size.
 """
 from __future__ import annotations
 

@@ -90,7 +90,7 @@ def _fire_move_numpy(vx, vy, fx, fy, x, y, n, mix, reset, one_minus_alpha, alpha
 def test_fire_move_kernel_is_the_numpy_update_bit_for_bit(scale, mix, reset):
     """The FIRE kernel skips hypot where a move is surely shorter than max_move: moves at, just
     below and just above the cap, huge, NaN, signed zeros and the untouched tail n..end."""
-    from woundheal.model.tissue import _fire_move
+    from woundheal.model.tissue import _fire_fmax, _fire_move
 
     rng = np.random.default_rng(int(scale * 1e4) % 2**32 + 7 * mix + 3 * reset)
     m = 4000
@@ -101,6 +101,11 @@ def test_fire_move_kernel_is_the_numpy_update_bit_for_bit(scale, mix, reset):
     # moves of exactly 0.99 max_move and max_move (dt = 1: the move is v + F)
     arrays[0][5], arrays[1][5], arrays[2][5], arrays[3][5] = 0.0, 0.0, 0.99 * 0.05, 0.0
     arrays[0][6], arrays[1][6], arrays[2][6], arrays[3][6] = 0.0, 0.0, 0.05, 0.0
+    # the largest force (NaN as soon as one is NaN, as np.max), with and without the NaNs
+    for fx, fy in ((arrays[2], arrays[3]), (arrays[0], arrays[1]), (arrays[1], arrays[2])):
+        with np.errstate(all="ignore"):
+            want = np.sqrt(np.max(fx[:m - 100] ** 2 + fy[:m - 100] ** 2))
+        assert np.array_equal(_fire_fmax(fx, fy, m - 100), want, equal_nan=True)
     a = [v.copy() for v in arrays]
     b = [v.copy() for v in arrays]
     args = (m - 100, mix, reset, 0.9, 0.37, 1.3, 1.0, 0.05)

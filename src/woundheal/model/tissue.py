@@ -309,23 +309,15 @@ def _dot2(ax, ay, bx, by, n):
 
 
 @njit(cache=True)
-def _fire_forces(fx, fy, n, Fs):
-    """Scale the first n forces by 1/Fs in place (as ``fx /= Fs``)."""
-    for i in range(n):
-        fx[i] /= Fs
-        fy[i] /= Fs
-
-
-@njit(cache=True)
 def _fire_fmax(fx, fy, n):
     """sqrt(max_i fx_i^2 + fy_i^2) over the first n entries (NaN if any is NaN, as np.max)."""
     m = -np.inf
     for i in range(n):
         q = fx[i] * fx[i] + fy[i] * fy[i]
-        if q > m or q != q:
+        if q != q:
+            return q
+        if q > m:
             m = q
-            if q != q:
-                break
     return math.sqrt(m)
 
 
@@ -350,12 +342,12 @@ def _fire_move(vx, vy, fx, fy, x, y, n, mix, reset, one_minus_alpha, alpha_vn, f
         vy[i] += fy[i] * dt
         dx = vx[i] * dt
         dy = vy[i] * dt
-        if dx * dx + dy * dy <= q_safe:
-            x[i] += dx * 1.0
-            y[i] += dy * 1.0
-            continue
-        d = math.hypot(dx, dy)
-        sc = max_move / d if d > max_move else 1.0
+        sc = 1.0
+        # not "> q_safe": a NaN goes to hypot, which is inf when the other component is inf
+        if not dx * dx + dy * dy <= q_safe:
+            d = math.hypot(dx, dy)
+            if d > max_move:
+                sc = max_move / d
         x[i] += dx * sc
         y[i] += dy * sc
 
@@ -405,7 +397,8 @@ def fire_minimize(st: SimState, ip: dict, wound=None, max_iter: int = 3000, f_to
         fy = np.zeros(st.capacity)
         cell_forces(st.cells, st.cell_n, st.x, st.y, ip["K"], ip["A0"], ip["Gamma"], ip["gamma"], fx, fy)
         n = st.n_vert
-        _fire_forces(fx, fy, n, Fs)
+        fx[:n] /= Fs
+        fy[:n] /= Fs
         if wv.size:
             # keep only the component along the curve (radial projection keeps them on it)
             r = np.hypot(st.x[wv], st.y[wv])

@@ -289,28 +289,33 @@ class Recorder:
         return xr.Dataset(data, coords=coords, attrs=attrs)
 
 
-#: what :func:`write` compresses (zlib level 4, lossless: the data read back are the same)
+#: what :func:`write` compresses (zlib level 4, lossless: the data read back are the same):
+#: the dtype kinds of the 2-D variables it compresses
 COMPRESSION = {
     # integer arrays (cell loops padded with -1, bound nodes, ids) shrink about tenfold in a few ms
-    "integers": "2-D integer arrays",
+    "integers": "iub",
     # float arrays (node displacements, vertex positions) shrink only 25-30 % for ten times the
     # write time: 0.43 against 0.05 s for a 12 MB trajectory, 1.74 against 0.13 s for 50 MB
-    "all": "every 2-D array",
-    "none": "nothing",
+    "all": "iubfc",
+    "none": "",
 }
+
+
+def check_compression(compression: str) -> None:
+    """ValueError unless ``compression`` is a key of :data:`COMPRESSION`."""
+    if compression not in COMPRESSION:
+        raise ValueError(f"compression must be one of {', '.join(COMPRESSION)}; got {compression!r}")
 
 
 def write(ds, path, compression: str = "integers") -> Path:
     """Write ``ds`` to ``path`` atomically (temporary name in the same folder, then rename).
 
     ``compression``: which 2-D variables are zlib-compressed, one of :data:`COMPRESSION`."""
-    if compression not in COMPRESSION:
-        raise ValueError(f"compression must be one of {', '.join(COMPRESSION)}; got {compression!r}")
+    check_compression(compression)
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    kinds = {"integers": "iub", "all": "iubfc", "none": ""}[compression]
     enc = {k: {"zlib": True, "complevel": 4} for k, v in ds.data_vars.items()
-           if v.ndim >= 2 and v.dtype.kind in kinds}
+           if v.ndim >= 2 and v.dtype.kind in COMPRESSION[compression]}
     return atomic_write(path, lambda tmp: ds.to_netcdf(tmp, engine="netcdf4", encoding=enc))
 
 

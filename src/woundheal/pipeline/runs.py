@@ -63,10 +63,9 @@ def run_point(params_dict: Mapping, replicates: Iterable[int], out_paths: Iterab
         t_import = time.perf_counter()
         from ..model.params import Params
         from ..model.simulation import simulate
-        from ..model.trajectory import COMPRESSION, write
+        from ..model.trajectory import check_compression, write
 
-        if compression not in COMPRESSION:  # before any replicate runs
-            raise ValueError(f"compression must be one of {', '.join(COMPRESSION)}; got {compression!r}")
+        check_compression(compression)  # before any replicate runs
         params = Params.from_dict(dict(params_dict))
         rid = run_id(params_dict)
         log.info("run %s: %d replicate(s) %s, imports %.2f s; params %s", rid, len(replicates),
