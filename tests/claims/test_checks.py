@@ -224,3 +224,35 @@ def test_scores_column_is_machine_readable(tmp_path, flipped_rows):
     assert c40["parts"] == [] and "not in the summaries" in c40["reason"]
     c28 = json.loads(table["C28"]["scores"])
     assert all(isinstance(x, float) or x == "nan" for q in c28["parts"] for x in q["numbers"])
+
+
+def test_selection_cache_changes_no_verdict(world, monkeypatch):
+    """The report's selection cache (claims._data.selection_cache) only saves time: every row of
+    the synthetic world is the same without it."""
+    import contextlib
+
+    import woundheal.claims._data as data
+
+    monkeypatch.setattr(data, "selection_cache", contextlib.nullcontext)
+    plain = {r.id: r for r in claims.evaluate(paper_world()) if not r.variant}
+    assert plain.keys() == world.keys()
+    for cid, r in world.items():
+        assert (r.verdict, r.statistic, r.note, r.n) == (plain[cid].verdict, plain[cid].statistic,
+                                                         plain[cid].note, plain[cid].n), cid
+
+
+def test_selection_cache_is_keyed_on_the_object():
+    """Inside the block the same selection of the same object is one object; a different object
+    (even one that reuses a freed object's id) gets its own selection; outside, nothing is kept."""
+    import xarray as xr
+
+    from woundheal.claims._data import sel, selection_cache
+
+    a = xr.Dataset(dict(v=("k_p", [1.0, 2.0])), coords=dict(k_p=[0.0, 4.0]))
+    b = xr.Dataset(dict(v=("k_p", [3.0, 5.0])), coords=dict(k_p=[0.0, 4.0]))
+    with selection_cache():
+        assert sel(a, k_p=4) is sel(a, k_p=4.0)
+        assert float(sel(b, k_p=4)["v"]) == 5.0
+        for _ in range(3):  # temporaries whose ids CPython is likely to reuse
+            assert float(sel(a.copy(deep=True) * 0 + 7, k_p=4)["v"]) == 7.0
+    assert sel(a, k_p=4) is not sel(a, k_p=4)

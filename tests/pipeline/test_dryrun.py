@@ -38,7 +38,9 @@ def test_paper_dag_dry_run(tmp_path, config):
           f"{stats.get('summarize_point')} point summaries")
     assert n_runs == table.n_replicates.sum() == 1650
     assert stats["summarize_point"] == len(table)
-    assert stats["summarize_figure"] == len(figure_names(config))
+    # S6 and S11 copy their sweeps from other figures' summaries (grid.reused_sweeps)
+    assert stats["summarize_copying_figure"] == 2
+    assert stats["summarize_figure"] + stats["summarize_copying_figure"] == len(figure_names(config))
     assert "all" in stats and "run_index" in stats
 
 

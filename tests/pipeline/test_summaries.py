@@ -151,3 +151,24 @@ def test_figure_summary_places_every_row(tmp_path):
         assert str(ds["run_id"].sel(k_p=k).values) == rid
     # the cell no row fills (k_p = 2, replicate 2) is missing, not borrowed from another point
     assert np.isnan(float(ds["closure_time"].sel(k_p=2.0, replicate=2)))
+
+
+def test_a_reused_sweep_is_the_sweep_it_copies(tmp_path):
+    """A sweep read from another figure's summary (``reuse``, grid.reused_sweeps) is the Dataset
+    that stacking its points gives, bit for bit, under this figure's name."""
+    a = _point_summary(tmp_path / "ra" / "summary.nc", [0, 1], 4, 100)
+    b = _point_summary(tmp_path / "rb" / "summary.nc", [0, 1], 6, 200)
+    rows = [("ra", 1.0, 0), ("ra", 1.0, 1), ("rb", 2.0, 0), ("rb", 2.0, 1)]
+
+    def table(fig, sweep):
+        return pd.DataFrame([dict(figure=fig, sweep=sweep, dims="k_p", k_p=k, replicate=r, run_id=rid)
+                             for rid, k, r in rows])
+
+    summarize_figure([a, b], table("src", "AB"), tmp_path / "src.nc")
+    stacked = summarize_figure([a, b], table("dst", "copy"))["copy"]
+    reused = summarize_figure([tmp_path / "src.nc"], table("dst", "copy"), tmp_path / "dst.nc",
+                              reuse={"copy": (tmp_path / "src.nc", "AB")})["copy"]
+    back = read_summary(tmp_path / "dst.nc")["copy"]
+    for ds in (reused, back):
+        xr.testing.assert_identical(ds, stacked)
+        assert ds.attrs["figure"] == "dst" and ds.attrs["sweep"] == "copy"

@@ -57,6 +57,22 @@ def figure_points(figure):
     return list(dict.fromkeys(GRIDS[figure]["run_id"]))
 
 
+# sweeps that copy another figure's sweep (same rows): read from that figure's summary
+REUSED = {f: grid.reused_sweeps(config, f, GRIDS) for f in FIGURES}
+
+
+def figure_summary_inputs(figure):
+    """The point summaries of the figure's own sweeps and the figure summaries it copies from."""
+    g = GRIDS[figure]
+    own = g[~g["sweep"].isin(list(REUSED[figure]))]["run_id"]
+    refs = dict.fromkeys(f"results/{rf}/summary.nc" for rf, _ in REUSED[figure].values())
+    return [f"results/runs/{r}/summary.nc" for r in dict.fromkeys(own)] + list(refs)
+
+
+def figure_reuse(figure):
+    return {s: [f"results/{rf}/summary.nc", rs] for s, (rf, rs) in REUSED[figure].items()}
+
+
 def figure_targets(figure):
     """PNG + PDF for figures with a module, otherwise the summary only (see docs/pipeline.md)."""
     if figure in IMPLEMENTED:

@@ -24,22 +24,37 @@ rule summarize_point:
         "../scripts/summarize_point.py"
 
 
-rule summarize_figure:
-    input:
-        lambda w: [f"results/runs/{r}/summary.nc" for r in figure_points(w.figure)],
-    output:
-        "results/{figure}/summary.nc",
-    params:
-        table=lambda w: figure_rows(w.figure),
-    log:
-        "results/logs/{figure}/summarize_figure.log",
-    benchmark:
-        "results/benchmarks/{figure}/summarize_figure.tsv"
-    threads: 1
-    resources:
-        mem_mb=cluster.FIGURE_MEM_MB,
-        runtime=cluster.FIGURE_RUNTIME_MIN,
-    group:
-        "figure"
-    script:
-        "../scripts/summarize_figure.py"
+# A figure whose sweeps copy other figures' sweeps (grid.reused_sweeps: S6, S11) reads those
+# figures' summaries; its summary job is kept out of the SLURM group "figure", which would
+# otherwise join all those figures' summaries and renders into one group job.
+_OWN = [f for f in FIGURES if not REUSED[f]]
+_COPYING = [f for f in FIGURES if REUSED[f]]
+
+for _rule, _figs, _group in (("summarize_figure", _OWN, "figure"), ("summarize_copying_figure", _COPYING, None)):
+    if not _figs:
+        continue
+
+    rule:
+        name:
+            _rule
+        input:
+            lambda w: figure_summary_inputs(w.figure),
+        output:
+            "results/{figure}/summary.nc",
+        wildcard_constraints:
+            figure="|".join(_figs),
+        params:
+            table=lambda w: figure_rows(w.figure),
+            reuse=lambda w: figure_reuse(w.figure),
+        log:
+            "results/logs/{figure}/summarize_figure.log",
+        benchmark:
+            "results/benchmarks/{figure}/summarize_figure.tsv"
+        threads: 1
+        resources:
+            mem_mb=cluster.FIGURE_MEM_MB,
+            runtime=cluster.FIGURE_RUNTIME_MIN,
+        group:
+            _group
+        script:
+            "../scripts/summarize_figure.py"

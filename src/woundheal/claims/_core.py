@@ -290,15 +290,18 @@ def evaluate(data: Mapping, ids: Iterable[str] | None = None, variants: bool = T
     With ``variants``, each claim is evaluated again for every sensitivity-variant label found
     in the summaries (sweeps named ``<sweep>__<label>``) whose sweeps it reads; those rows carry
     ``variant = label`` and follow the primary row."""
+    from ._data import selection_cache  # _data imports this module
+
     ids = list(ids) if ids is not None else [c[0] for c in CATALOGUE]
     tags = Summaries(data).variants() if variants else []
     out = []
-    for cid in ids:
-        out.append(evaluate_one(cid, data))
-        for tag in tags:
-            r = evaluate_one(cid, data, tag)
-            if getattr(r, "_substituted", None):
-                out.append(r)
+    with selection_cache():
+        for cid in ids:
+            out.append(evaluate_one(cid, data))
+            for tag in tags:
+                r = evaluate_one(cid, data, tag)
+                if getattr(r, "_substituted", None):
+                    out.append(r)
     return out
 
 

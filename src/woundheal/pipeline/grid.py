@@ -345,6 +345,45 @@ def expand_grid(config, figure) -> "pandas.DataFrame":
     return df[cols + rest + ["replicate", "seed", "run_id", "params", "scene"]]
 
 
+def reused_sweeps(config, figure, grids: Mapping | None = None) -> dict[str, tuple[str, str]]:
+    """``{sweep: (figure, sweep)}``: the sweeps of ``figure`` whose summary is a copy of another
+    figure's sweep. A ``same_as`` sweep qualifies when its rows (run ids, replicates, swept values,
+    in order) are those of the sweep it names, so its stacked summary would be the same Dataset
+    (point summaries are per point, whichever figure asks); the figure summary then reads that
+    sweep from the other figure's summary instead of stacking every point again (S11 pools ten
+    sweeps of 282 points: 60-75 s from point summaries). Only figures without ``same_as`` sweeps
+    are read from, so no two figure summaries wait on each other. ``grids``: ``{figure:
+    expand_grid(config, figure)}`` already built (optional)."""
+    grids = dict(grids or {})
+
+    def rows(fig, sweep):
+        if fig not in grids:
+            grids[fig] = expand_grid(config, fig)
+        g = grids[fig]
+        g = g[g["sweep"] == sweep]
+        dims = [d for d in str(g["dims"].iloc[0]).split(",") if d] if len(g) else []
+        cols = ["dims", *dims, "replicate", "run_id"]
+        return [tuple(map(str, r)) for r in g[cols].itertuples(index=False)]
+
+    figs = config["figures"]
+    built = set(figure_names(config))
+
+    def has_same_as(fig):
+        return any("same_as" in sw for sw in figs[fig]["sweeps"].values())
+
+    out = {}
+    for name, sw in figs[figure]["sweeps"].items():
+        ref = sw.get("same_as")
+        if not ref:
+            continue
+        rfig, rsw = ref.split("/")
+        if rfig == figure or rfig not in built or has_same_as(rfig):
+            continue
+        if rows(figure, name) == rows(rfig, rsw):
+            out[name] = (rfig, rsw)
+    return out
+
+
 def run_table(config, figures: Iterable[str] | None = None) -> "pandas.DataFrame":
     """One row per distinct parameter point over the given figures (default all):
     ``run_id``, ``n_replicates`` (largest count any sweep asks for), ``params`` (canonical

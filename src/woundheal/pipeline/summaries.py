@@ -192,20 +192,27 @@ def _coerce_dim(values):
         return np.array([str(v) for v in vals])
 
 
-def summarize_figure(inputs, table, out=None, series_dt: float = 0.6):
+def summarize_figure(inputs, table, out=None, series_dt: float = 0.6, reuse=None):
     """One figure's summary: per sweep a Dataset with the swept keys and ``replicate`` as
     dimensions (plus ``t`` for time series), written to ``out`` as netCDF groups (one per
     sweep). ``inputs``: point summaries (``results/runs/<id>/summary.nc``) or trajectory files
     (``rep<k>.nc``, summarised on the fly); ``table``: the figure's rows of
-    :func:`expand_grid` (DataFrame, records or TSV path). Returns ``{sweep: Dataset}``."""
+    :func:`expand_grid` (DataFrame, records or TSV path). ``reuse``: ``{sweep: (figure summary
+    path, its sweep)}`` for sweeps that are copies of another figure's sweep
+    (:func:`woundheal.pipeline.grid.reused_sweeps`): read from there, with this figure's name.
+    Returns ``{sweep: Dataset}``."""
     import numpy as np
     import xarray as xr
 
     df = _table_frame(table)
+    reuse = dict(reuse or {})
     cache: dict[str, xr.Dataset] = {}
     runs_by_id: dict[str, dict[int, Path]] = {}
+    reused_paths = {str(Path(path)) for path, _ in reuse.values()}
     for f in inputs:
         f = Path(f)
+        if str(f) in reused_paths:
+            continue
         if f.name.startswith("rep"):
             runs_by_id.setdefault(f.parent.name, {})[_rep_of(f)] = f
         else:
@@ -224,6 +231,13 @@ def summarize_figure(inputs, table, out=None, series_dt: float = 0.6):
 
     result = {}
     for sname, g in df.groupby("sweep", sort=False):
+        if sname in reuse:
+            path, ref = reuse[sname]
+            with xr.open_dataset(path, group=ref) as d:
+                copy = d.load()
+            copy.attrs.update(figure=str(g["figure"].iloc[0]), sweep=sname)
+            result[sname] = netcdf_safe(copy)
+            continue
         spec = g["dims"].iloc[0] if "dims" in g else ""
         dims = [d for d in spec.split(",") if d] if isinstance(spec, str) else []
         # one piece per block of consecutive rows of one point (its replicates, in row order):
