@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import statistics
 import subprocess
 import sys
@@ -97,19 +98,21 @@ print(json.dumps(dict(build=t1 - t0, per_step=(t3 - t2) / {steps})))
 
 
 def counts() -> list[str]:
-    from woundheal.pipeline import configuration, grid
+    from woundheal.pipeline import batches, configuration, grid
 
     lines = []
     for scale in ("paper", "quick", "tiny"):
         cfg = configuration.load_config(overrides={"scale": scale})
         tab = grid.run_table(cfg)
+        n_batches = len(batches.config_batches(cfg))
         batch = int(cfg.get("batch_size", 5))
         jobs = sum(len(grid.replicate_chunks(n, batch)) for n in tab.n_replicates)
         undup = sum(grid.expand_grid(cfg, f).drop_duplicates(["run_id", "replicate"]).shape[0]
                     for f in grid.figure_names(cfg))
         lines.append(f"  {scale:5s}: {len(tab):4d} points, {int(tab.n_replicates.sum()):5d} runs "
                      f"({undup} before dedup across figures), {jobs} simulation jobs + "
-                     f"{len(tab)} point summaries")
+                     f"{len(tab)} point summaries in {n_batches} jobs "
+                     f"(summary_batch_size {cfg.get('summary_batch_size', batches.DEFAULT_BATCH_POINTS)})")
     return lines
 
 
@@ -136,10 +139,20 @@ def measured(results: Path) -> list[str]:
         lines.append(f"  {len(over)} simulation jobs: median job wall {statistics.median([o + s for o, s in zip(over, sims)]):.1f} s, "
                      f"median simulate() wall {statistics.median(sims):.1f} s, median overhead "
                      f"{statistics.median(over):.2f} s/job ({100 * sum(over) / max(1e-9, sum(over) + sum(sims)):.0f} % of job time)")
-    sm = [float(b.read_text().splitlines()[1].split("\t")[0])
-          for b in sorted((results / "benchmarks" / "summarize").glob("*.tsv"))]
+    sm, sm_over, n_pts = [], [], 0
+    for b in sorted((results / "benchmarks" / "summarize").glob("*.tsv")):
+        wall = float(b.read_text().splitlines()[1].split("\t")[0])
+        sm.append(wall)
+        # a batch job's log ends "<n> points summarized in <s> s" (summarize_batch)
+        log = results / "logs" / "summarize" / f"{b.stem}.log"
+        m = re.search(r"(\d+) points summarized in ([0-9.]+) s", log.read_text()) if log.exists() else None
+        if m:
+            n_pts += int(m.group(1))
+            sm_over.append(wall - float(m.group(2)))
     if sm:
-        lines.append(f"  {len(sm)} point-summary jobs: median wall {statistics.median(sm):.1f} s")
+        lines.append(f"  {len(sm)} point-summary jobs: median wall {statistics.median(sm):.1f} s"
+                     + (f"; {n_pts} points, start-up and writing {sum(sm_over) / 60:.1f} min "
+                        f"({100 * sum(sm_over) / sum(sm):.0f} % of their job time)" if sm_over else ""))
     # every job's own wall time (Snakemake benchmark: files), summed: the workflow's wall time on
     # c cores is about this sum / c when the cores are kept busy (the greedy scheduler does)
     by_rule: dict[str, float] = {}

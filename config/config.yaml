@@ -22,6 +22,9 @@ seeds:
   common: true          # common random numbers: replicate k has the same seed in every grid cell (A46)
 
 batch_size: 5           # replicates of one parameter point simulated in one job (one process)
+# points summarized in one job (one process, its start-up paid once; results/summaries/<batch>.nc):
+# points used by the same figures, at most this many together (woundheal.pipeline.batches)
+summary_batch_size: 16
 # a run the model cannot complete (SimulationError: a folded cell; TissueError: a wound that
 # cannot be cut): record it as failed (failed = 1 in the summaries, NaN closure time, drawn as
 # missing and marked "f") and go on, or stop the workflow

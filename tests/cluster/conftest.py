@@ -23,7 +23,7 @@ HERE = Path(__file__).resolve().parent
 PROFILE = ROOT / "config" / "profiles" / "slurm"
 
 # The small grid: Fig 3 at the tiny scale (6 points, one sweep with tractions) with 2 replicates
-# and 1.5 simulated minutes: 12 simulations in 6 simulation jobs, 6 point summaries, one figure.
+# and 1.5 simulated minutes: 12 simulations in 6 simulation jobs, their summaries in one job, one figure.
 # Per-job start-up, not simulation, sets its time (about 2 s a job), so it is kept small.
 GRID_TARGET = "fig3"
 GRID_SCALE = {"max_replicates": 2, "held": {"t_max": 1.5, "relax_time": 1.0, "N": 40}}

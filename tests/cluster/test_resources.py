@@ -61,15 +61,27 @@ def test_snakemake_callables():
         def __init__(self, rid):
             self.run_id = rid
 
+    class B:
+        def __init__(self, batch):
+            self.batch = batch
+
     a, b = W("rA"), W("rB")
-    for fn in (cluster.simulate_mem(runs), cluster.simulate_runtime(runs, 5), cluster.summarize_mem(runs),
-               cluster.summarize_runtime(runs)):
-        assert fn(b, 1) > fn(a, 1) >= 2                    # the heavier run (N = 250, geometry, substrate)
-        assert fn(a, 2) >= 2 * fn(a, 1) - 100              # a retry asks for (about) twice as much
+    batches = {"bA": ["rA"], "bB": ["rB"], "bAB": ["rA", "rB"], "bX": ["r_not_in_the_table"]}
+    for fn, (wa, wb, missing) in (
+            (cluster.simulate_mem(runs), (a, b, W("r_not_in_the_table"))),
+            (cluster.simulate_runtime(runs, 5), (a, b, W("r_not_in_the_table"))),
+            (cluster.summarize_batch_mem(runs, batches), (B("bA"), B("bB"), B("bX"))),
+            (cluster.summarize_batch_runtime(runs, batches), (B("bA"), B("bB"), B("bX")))):
+        assert fn(wb, 1) > fn(wa, 1) >= 2                  # the heavier run (N = 250, geometry, substrate)
+        assert fn(wa, 2) >= 2 * fn(wa, 1) - 100            # a retry asks for (about) twice as much
         with pytest.raises(KeyError):
-            fn(W("r_not_in_the_table"), 1)
+            fn(missing, 1)
+    # a batch: the largest point's memory (points one after another), the sum of their times
+    assert cluster.summarize_batch_mem(runs, batches)(B("bAB"), 1) == cluster.summarize_mem_mb(runs["rB"])
+    both = cluster.summarize_batch_runtime(runs, batches)(B("bAB"), 1)
+    assert both >= cluster.summarize_batch_runtime(runs, batches)(B("bB"), 1)
     assert cluster.simulate_mem(runs)(b, 1) >= 1.3 * 1022   # covers the measured substrate-every-step job
     rules = Path(__file__).resolve().parents[2] / "workflow" / "rules"
     text = (rules / "simulate.smk").read_text() + (rules / "summarize.smk").read_text()
-    for name in ("simulate_mem(", "simulate_runtime(", "summarize_mem(", "summarize_runtime("):
+    for name in ("simulate_mem(", "simulate_runtime(", "summarize_batch_mem(", "summarize_batch_runtime("):
         assert f"cluster.{name}" in text, name

@@ -16,6 +16,7 @@ import pytest
 import xarray as xr
 
 from woundheal.io.netcdf import read_summary
+from woundheal.pipeline.batches import batch_of, config_batches
 from woundheal.pipeline.configuration import load_config
 from woundheal.pipeline.grid import run_table
 
@@ -74,6 +75,13 @@ def expected_runs(wd: Path) -> list[Path]:
             for r in rt.itertuples() for k in range(r.n_replicates)]
 
 
+def summary_targets(wd: Path) -> list[str]:
+    """The summary batches (results/summaries/<batch>.nc) of the grid's points."""
+    cfg = load_config(wd / "config" / "config.yaml")
+    of = batch_of(config_batches(cfg))
+    return sorted({f"results/summaries/{of[r]}.nc" for r in run_table(cfg, [GRID_TARGET]).run_id})
+
+
 def assert_readable(paths):
     for f in paths:
         with xr.open_dataset(f) as ds:
@@ -97,10 +105,10 @@ def test_small_grid_on_slurm_matches_local(slurm, local_grid, tmp_path):
 
     res, res_local = wd / "results", wd_local / "results"
     assert_same_summary(res / GRID_TARGET / "summary.nc", res_local / GRID_TARGET / "summary.nc")
-    for f in sorted(res_local.glob("runs/*/summary.nc")):
-        g = res / f.relative_to(res_local)
-        with xr.open_dataset(f) as a, xr.open_dataset(g) as b:
-            xr.testing.assert_identical(a.load(), b.load())
+    batches = sorted(res_local.glob("summaries/*.nc"))
+    assert batches
+    for f in batches:
+        assert_same_summary(res / f.relative_to(res_local), f)
     png, png_local = res / GRID_TARGET / f"{GRID_TARGET}.png", res_local / GRID_TARGET / f"{GRID_TARGET}.png"
     if png.read_bytes() != png_local.read_bytes():  # metadata may differ; the pixels may not
         assert np.array_equal(png_pixels(png), png_pixels(png_local))
@@ -134,7 +142,10 @@ def test_cancelled_job_is_completed_by_rerun(slurm, local_grid, tmp_path):
     wd = make_workdir(tmp_path / "grid_cancel")
     want = expected_runs(wd)
     # the grid's point summaries (not the figure: one SLURM job less in each invocation)
-    targets = sorted({str(f.parent.relative_to(wd) / "summary.nc") for f in want})
+    targets = summary_targets(wd)
+    reps_of = {}
+    for f in want:
+        reps_of.setdefault(f.parent.name, []).append(f)
     log = wd / "snakemake.cancel.out"
     old = {j["i"] for j in squeue("i")}  # finished jobs of the other test stay listed 10 min
 
@@ -146,12 +157,12 @@ def test_cancelled_job_is_completed_by_rerun(slurm, local_grid, tmp_path):
                                 stdout=fh, stderr=subprocess.STDOUT, env=snakemake_env(),
                                 start_new_session=True)
     try:
-        # a SLURM job mid-run: running, with at least one of its points finished (trajectories and
-        # summary written) and at least one not
+        # a SLURM job mid-run: running, with at least one of its points finished (every
+        # trajectory written) and at least one not
         def running_with_progress():
             for j in sorted((j for j in jobs() if j["T"] == "RUNNING"), key=lambda j: int(j["i"])):
                 pts = job_points(wd, j["i"])
-                done = [p for p in pts if (wd / "results" / "runs" / p / "summary.nc").exists()]
+                done = [p for p in pts if p in reps_of and all(f.exists() for f in reps_of[p])]
                 if 1 <= len(done) < len(pts):
                     return j["i"], done
             return None
@@ -191,7 +202,6 @@ def test_cancelled_job_is_completed_by_rerun(slurm, local_grid, tmp_path):
     print(f"rerun: {wall:.1f} s; temporary files left by the killed job: {leftovers or 'none'}")
     # the completed grid is the local one: every point summary identical
     for t in targets:
-        with xr.open_dataset(wd / t) as a, xr.open_dataset(wd_local / t) as b:
-            xr.testing.assert_identical(a.load(), b.load())
+        assert_same_summary(wd / t, wd_local / t)
     r2, _ = snakemake(wd, "-n", "--", *targets)
     assert "Nothing to be done" in r2.stdout

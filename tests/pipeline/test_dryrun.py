@@ -1,6 +1,7 @@
 """`snakemake -n` of the full paper-scale DAG lists the runs the run table expects."""
 import re
 
+from woundheal.pipeline.batches import config_batches
 from woundheal.pipeline.grid import figure_names, run_table
 
 from .conftest import snakemake, workdir_with_config
@@ -35,9 +36,11 @@ def test_paper_dag_dry_run(tmp_path, config):
     n_runs = runs_in(stats)
     print(f"\nsnakemake -n (paper scale): {stats.get('total')} jobs, {n_runs} simulation runs in "
           f"{sum(c for k, c in stats.items() if k.startswith('simulate_'))} simulation jobs, "
-          f"{stats.get('summarize_point')} point summaries")
+          f"{stats.get('summarize_batch')} jobs of point summaries")
     assert n_runs == table.n_replicates.sum() == 1650
-    assert stats["summarize_point"] == len(table)
+    batches = config_batches(config)
+    assert stats["summarize_batch"] == len(batches) < len(table) / 8
+    assert sum(map(len, batches.values())) == len(table)
     # S6 and S11 copy their sweeps from other figures' summaries (grid.reused_sweeps)
     assert stats["summarize_copying_figure"] == 2
     assert stats["summarize_figure"] + stats["summarize_copying_figure"] == len(figure_names(config))

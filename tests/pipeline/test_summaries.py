@@ -10,7 +10,7 @@ import xarray as xr
 from woundheal.io.netcdf import read_summary
 from woundheal.pipeline.grid import run_id, seed_for
 from woundheal.pipeline.runs import run_point
-from woundheal.pipeline.summaries import summarize_figure, summarize_point, summarize_run
+from woundheal.pipeline.summaries import summarize_batch, summarize_figure, summarize_point, summarize_run
 
 TINY = dict(N=30, t_max=1.0, relax_time=0.5, strain_energy_every=1)  # 17 steps, 2 frames
 
@@ -172,3 +172,38 @@ def test_a_reused_sweep_is_the_sweep_it_copies(tmp_path):
     for ds in (reused, back):
         xr.testing.assert_identical(ds, stacked)
         assert ds.attrs["figure"] == "dst" and ds.attrs["sweep"] == "copy"
+
+
+def test_a_batch_holds_each_point_summary(point_runs, tmp_path):
+    """summarize_batch: a group per point, each the Dataset summarize_point writes; a figure
+    summary from the batch file is the one from the point files."""
+    import shutil
+
+    d, outs = point_runs
+    rid, other = d.name, "r" + "0" * 10
+    (tmp_path / other).mkdir()
+    copies = [shutil.copy(f, tmp_path / other / f.name) for f in outs]
+    summarize_point(outs, tmp_path / rid / "summary.nc")
+    summarize_point(copies, tmp_path / other / "summary.nc")
+    out = tmp_path / "summaries" / "b0123456789.nc"
+    summarize_batch({rid: outs, other: copies}, out, log_path=tmp_path / "batch.log")
+    back = read_summary(out)
+    assert list(back) == [rid, other]
+    for r in (rid, other):
+        with xr.open_dataset(tmp_path / r / "summary.nc") as p:
+            xr.testing.assert_identical(back[r], p.load())
+    assert "2 points summarized" in (tmp_path / "batch.log").read_text()
+    table = pd.DataFrame([dict(figure="x", sweep="S", dims="k_p", k_p=k, replicate=rep, run_id=r)
+                          for r, k in ((rid, 1.0), (other, 2.0)) for rep in (0, 1)])
+    from_batch = summarize_figure([out], table)["S"]
+    from_points = summarize_figure([tmp_path / rid / "summary.nc", tmp_path / other / "summary.nc"], table)["S"]
+    xr.testing.assert_identical(from_batch, from_points)
+
+
+def test_a_batch_refuses_files_of_another_point(point_runs, tmp_path):
+    d, outs = point_runs
+    with pytest.raises(ValueError, match="other points"):
+        summarize_batch({"r" + "1" * 10: outs}, tmp_path / "b.nc")
+    with pytest.raises(ValueError, match="no trajectory files"):
+        summarize_batch({d.name: []}, tmp_path / "b.nc")
+    assert not list(tmp_path.iterdir())

@@ -6,7 +6,7 @@ import os
 
 from snakemake.utils import validate
 
-from woundheal.pipeline import configuration, grid
+from woundheal.pipeline import batches, configuration, grid
 from woundheal.figures import IMPLEMENTED
 from woundheal.figures.fields import field_sweeps
 
@@ -39,6 +39,7 @@ for _rid, _row in RUN.items():
 
 wildcard_constraints:
     run_id=r"r[0-9a-f]{10}",
+    batch=batches.BATCH_PATTERN,
     figure="|".join(FIGURES),
 
 
@@ -61,12 +62,24 @@ def figure_points(figure):
 REUSED = {f: grid.reused_sweeps(config, f, GRIDS) for f in FIGURES}
 
 
+# point summaries, a batch of points per job (woundheal.pipeline.batches): points used by the
+# same figures, at most summary_batch_size together
+SUMMARY_BATCHES = batches.config_batches(config, GRIDS)
+BATCH_OF = batches.batch_of(SUMMARY_BATCHES)
+
+
+def batch_file(batch):
+    return f"results/summaries/{batch}.nc"
+
+
 def figure_summary_inputs(figure):
-    """The point summaries of the figure's own sweeps and the figure summaries it copies from."""
+    """The point-summary batches of the figure's own sweeps and the figure summaries it copies
+    from."""
     g = GRIDS[figure]
     own = g[~g["sweep"].isin(list(REUSED[figure]))]["run_id"]
-    refs = dict.fromkeys(f"results/{rf}/summary.nc" for rf, _ in REUSED[figure].values())
-    return [f"results/runs/{r}/summary.nc" for r in dict.fromkeys(own)] + list(refs)
+    files = dict.fromkeys(batch_file(BATCH_OF[r]) for r in own)
+    files.update(dict.fromkeys(f"results/{rf}/summary.nc" for rf, _ in REUSED[figure].values()))
+    return list(files)
 
 
 def figure_reuse(figure):

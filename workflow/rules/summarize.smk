@@ -1,27 +1,29 @@
-# Per point: every replicate's scalar observables and time series (woundheal.observables), one
-# file per point, so figures sharing a point share its summary. Per figure: one netCDF with a
-# group per sweep (swept parameters and `replicate` as dimensions).
+# Per point: every replicate's scalar observables and time series (woundheal.observables), in
+# batches of points used by the same figures (one job and one netCDF per batch, a group per
+# point), so figures sharing a point share its summary. Per figure: one netCDF with a group per
+# sweep (swept parameters and `replicate` as dimensions).
 
 
-rule summarize_point:
+rule summarize_batch:
     input:
-        lambda w: run_files(w.run_id),
+        lambda w: [f for r in SUMMARY_BATCHES[w.batch] for f in run_files(r)],
     output:
-        "results/runs/{run_id}/summary.nc",
+        "results/summaries/{batch}.nc",
     params:
+        points=lambda w: {r: run_files(r) for r in SUMMARY_BATCHES[w.batch]},
         series_dt=SERIES_DT,
     log:
-        "results/logs/summarize/{run_id}.log",
+        "results/logs/summarize/{batch}.log",
     benchmark:
-        "results/benchmarks/summarize/{run_id}.tsv"
+        "results/benchmarks/summarize/{batch}.tsv"
     threads: 1
     resources:
-        mem_mb=cluster.summarize_mem(RUN),
-        runtime=cluster.summarize_runtime(RUN),
-    group:
-        "point"
+        mem_mb=cluster.summarize_batch_mem(RUN, SUMMARY_BATCHES),
+        runtime=cluster.summarize_batch_runtime(RUN, SUMMARY_BATCHES),
+    # no `group:`: on SLURM a batch is a job of its own (in the simulations' group "point" it
+    # would join all its points' simulations into one group job)
     script:
-        "../scripts/summarize_point.py"
+        "../scripts/summarize_batch.py"
 
 
 # A figure whose sweeps copy other figures' sweeps (grid.reused_sweeps: S6, S11) reads those

@@ -162,6 +162,11 @@ properties:
     type: integer
     minimum: 1
     default: 5
+  summary_batch_size:
+    description: parameter points summarized in one job (woundheal.pipeline.batches)
+    type: integer
+    minimum: 1
+    default: 16
   replicates_default: {type: integer, minimum: 1, default: 5}
   trajectory_compression:
     description: which 2-D arrays of the trajectories are zlib-compressed (woundheal.model.trajectory.COMPRESSION)

@@ -117,6 +117,18 @@ def summarize_runtime_min(run: Mapping, attempt: int = 1) -> int:
     return max(2, int(math.ceil(SAFETY * s * attempt / 60.0)))
 
 
+def summarize_batch_mem_mb(runs_of_batch, attempt: int = 1) -> int:
+    """Memory of a batch of point summaries: points are summarized one after another."""
+    return max(summarize_mem_mb(r, attempt) for r in runs_of_batch)
+
+
+def summarize_batch_runtime_min(runs_of_batch, attempt: int = 1) -> int:
+    """Time limit of a batch of point summaries: one start-up, then every point's replicates."""
+    s = STARTUP_S + sum(int(r["n_replicates"]) * SUMMARY_S_PER_REP * _p(r).N / 150.0
+                        for r in runs_of_batch)
+    return max(2, int(math.ceil(SAFETY * s * attempt / 60.0)))
+
+
 # Snakemake resource callables (the `resources:` of workflow/rules/*.smk). Each takes the
 # workflow's run table ``{run_id: row}`` and returns a function of (wildcards, attempt).
 def simulate_mem(runs: Mapping):
@@ -127,9 +139,10 @@ def simulate_runtime(runs: Mapping, n_replicates: int):
     return lambda wildcards, attempt: simulate_runtime_min(runs[wildcards.run_id], n_replicates, attempt)
 
 
-def summarize_mem(runs: Mapping):
-    return lambda wildcards, attempt: summarize_mem_mb(runs[wildcards.run_id], attempt)
+def summarize_batch_mem(runs: Mapping, batches: Mapping):
+    """``batches``: ``{batch: [run ids]}`` (woundheal.pipeline.batches)."""
+    return lambda wildcards, attempt: summarize_batch_mem_mb([runs[r] for r in batches[wildcards.batch]], attempt)
 
 
-def summarize_runtime(runs: Mapping):
-    return lambda wildcards, attempt: summarize_runtime_min(runs[wildcards.run_id], attempt)
+def summarize_batch_runtime(runs: Mapping, batches: Mapping):
+    return lambda wildcards, attempt: summarize_batch_runtime_min([runs[r] for r in batches[wildcards.batch]], attempt)

@@ -1,5 +1,6 @@
 """Summaries: every replicate of a point reduced to its scalar observables and resampled time
-series (:func:`summarize_run`, :func:`summarize_point`: ``results/runs/<run_id>/summary.nc``), and
+series (:func:`summarize_run`, :func:`point_summary`; in the workflow a batch of points per job,
+:func:`summarize_batch`: ``results/summaries/<batch>.nc``, a group per point), and
 a figure's points stacked into one Dataset per sweep with the swept keys as dimensions
 (:func:`summarize_figure`: ``results/<figure>/summary.nc``, the file format of
 :func:`woundheal.io.netcdf.write_summary`)."""
@@ -15,7 +16,7 @@ from ..io.netcdf import netcdf_safe, write_netcdf, write_summary
 from .grid import run_id
 from .joblog import job_log, log
 
-__all__ = ["SERIES", "summarize_run", "summarize_point", "summarize_figure"]
+__all__ = ["SERIES", "summarize_run", "point_summary", "summarize_point", "summarize_batch", "summarize_figure"]
 
 #: time series kept in the per-run summaries (name in summary: trajectory variable)
 #: (prefixed ``ts_`` so they never clash with the scalar observables of the same quantity)
@@ -152,21 +153,48 @@ def _rep_of(path) -> int:
     return int(stem[3:])
 
 
-def summarize_point(run_files, out, series_dt: float = 0.6, log_path=None):
-    """Summaries of all replicates of one point, stacked along ``replicate``; written to ``out``."""
+def point_summary(run_files, series_dt: float = 0.6) -> "xarray.Dataset":
+    """Summaries of all replicates of one point (trajectory files ``rep<k>.nc``), stacked along
+    ``replicate``; series of runs with different t_max aligned on the longest time axis."""
     import xarray as xr
 
+    parts = []
+    for f in sorted(run_files, key=_rep_of):
+        t0 = time.perf_counter()
+        s = summarize_run(f, series_dt)
+        parts.append(s.expand_dims(replicate=[_rep_of(f)]))
+        log.info("summarized %s in %.1f s (%s)", f, time.perf_counter() - t0, s.attrs["summary_source"])
+    ds = xr.concat(parts, dim="replicate", join="outer", combine_attrs="drop_conflicts")
+    ds.attrs["summary_source"] = ";".join(sorted({p.attrs["summary_source"] for p in parts}))
+    return netcdf_safe(ds)
+
+
+def summarize_point(run_files, out, series_dt: float = 0.6, log_path=None):
+    """:func:`point_summary` of one point, written to ``out`` (one netCDF Dataset)."""
     with job_log(log_path):
-        parts = []
-        for f in sorted(run_files, key=_rep_of):
-            t0 = time.perf_counter()
-            s = summarize_run(f, series_dt)
-            parts.append(s.expand_dims(replicate=[_rep_of(f)]))
-            log.info("summarized %s in %.1f s (%s)", f, time.perf_counter() - t0, s.attrs["summary_source"])
-        # series of runs with different t_max are aligned on the longest time axis
-        ds = xr.concat(parts, dim="replicate", join="outer", combine_attrs="drop_conflicts")
-        ds.attrs["summary_source"] = ";".join(sorted({p.attrs["summary_source"] for p in parts}))
-        return write_netcdf(netcdf_safe(ds), out)
+        return write_netcdf(point_summary(run_files, series_dt), out)
+
+
+def summarize_batch(points, out, series_dt: float = 0.6, log_path=None):
+    """:func:`point_summary` of several points, written to ``out`` as one netCDF file with a
+    group per point, named by run id (the workflow's ``results/summaries/<batch>.nc``,
+    :mod:`woundheal.pipeline.batches`). ``points``: ``{run id: trajectory files}``. One process
+    for many points: its start-up (about 1.3 s) was more than a paper-scale point's summary."""
+    from ..io.netcdf import write_summary
+
+    with job_log(log_path):
+        t0 = time.perf_counter()
+        out_ds = {}
+        for rid, files in points.items():
+            files = list(files)
+            if not files:
+                raise ValueError(f"point {rid}: no trajectory files")
+            others = {Path(f).parent.name for f in files} - {rid}
+            if others:
+                raise ValueError(f"point {rid}: trajectory files of other points ({', '.join(sorted(others))})")
+            out_ds[rid] = point_summary(files, series_dt)
+        log.info("%d points summarized in %.1f s", len(out_ds), time.perf_counter() - t0)
+        return write_summary(out_ds, out)
 
 
 def _table_frame(table):
@@ -195,8 +223,9 @@ def _coerce_dim(values):
 def summarize_figure(inputs, table, out=None, series_dt: float = 0.6, reuse=None):
     """One figure's summary: per sweep a Dataset with the swept keys and ``replicate`` as
     dimensions (plus ``t`` for time series), written to ``out`` as netCDF groups (one per
-    sweep). ``inputs``: point summaries (``results/runs/<id>/summary.nc``) or trajectory files
-    (``rep<k>.nc``, summarised on the fly); ``table``: the figure's rows of
+    sweep). ``inputs``: summaries of point batches (:func:`summarize_batch`), of single points
+    (:func:`summarize_point`, named by their folder) or trajectory files (``rep<k>.nc``,
+    summarised on the fly); ``table``: the figure's rows of
     :func:`expand_grid` (DataFrame, records or TSV path). ``reuse``: ``{sweep: (figure summary
     path, its sweep)}`` for sweeps that are copies of another figure's sweep
     (:func:`woundheal.pipeline.grid.reused_sweeps`): read from there, with this figure's name.
@@ -215,9 +244,12 @@ def summarize_figure(inputs, table, out=None, series_dt: float = 0.6, reuse=None
             continue
         if f.name.startswith("rep"):
             runs_by_id.setdefault(f.parent.name, {})[_rep_of(f)] = f
-        else:
-            with xr.open_dataset(f) as d:
-                cache[f.parent.name] = d.load()
+            continue
+        with xr.open_datatree(f) as tree:
+            if tree.children:  # a batch of point summaries (summarize_batch): a group per point
+                cache.update({rid: node.to_dataset().load() for rid, node in tree.children.items()})
+            else:  # one point's summary (summarize_point), named by its folder
+                cache[f.parent.name] = tree.to_dataset().load()
 
     def point(rid, reps):
         if rid not in cache:
