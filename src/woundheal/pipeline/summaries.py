@@ -180,8 +180,6 @@ def summarize_batch(points, out, series_dt: float = 0.6, log_path=None):
     group per point, named by run id (the workflow's ``results/summaries/<batch>.nc``,
     :mod:`woundheal.pipeline.batches`). ``points``: ``{run id: trajectory files}``. One process
     for many points: its start-up (about 1.3 s) was more than a paper-scale point's summary."""
-    from ..io.netcdf import write_summary
-
     with job_log(log_path):
         t0 = time.perf_counter()
         out_ds = {}
