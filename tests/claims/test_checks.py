@@ -227,13 +227,13 @@ def test_scores_column_is_machine_readable(tmp_path, flipped_rows):
 
 
 def test_selection_cache_changes_no_verdict(world, monkeypatch):
-    """The report's selection cache (claims._data.selection_cache) only saves time: every row of
+    """The report's selection cache (claims._core.selection_cache) only saves time: every row of
     the synthetic world is the same without it."""
     import contextlib
 
-    import woundheal.claims._data as data
+    import woundheal.claims._core as core
 
-    monkeypatch.setattr(data, "selection_cache", contextlib.nullcontext)
+    monkeypatch.setattr(core, "selection_cache", contextlib.nullcontext)
     plain = {r.id: r for r in claims.evaluate(paper_world()) if not r.variant}
     assert plain.keys() == world.keys()
     for cid, r in world.items():
@@ -246,7 +246,8 @@ def test_selection_cache_is_keyed_on_the_object():
     (even one that reuses a freed object's id) gets its own selection; outside, nothing is kept."""
     import xarray as xr
 
-    from woundheal.claims._data import sel, selection_cache
+    from woundheal.claims._core import selection_cache
+    from woundheal.claims._data import sel
 
     a = xr.Dataset(dict(v=("k_p", [1.0, 2.0])), coords=dict(k_p=[0.0, 4.0]))
     b = xr.Dataset(dict(v=("k_p", [3.0, 5.0])), coords=dict(k_p=[0.0, 4.0]))

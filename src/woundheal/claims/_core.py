@@ -12,6 +12,7 @@ import math
 import re
 import traceback
 import warnings
+from contextlib import contextmanager
 from dataclasses import dataclass, field, asdict
 from pathlib import Path
 from typing import Callable, Iterable, Mapping
@@ -284,14 +285,41 @@ def evaluate_one(cid: str, data: Mapping, variant: str = "") -> ClaimResult:
     return res
 
 
+class _Selections:
+    """While :func:`selection_cache` is active, ``cache`` is ``{id(obj): (obj, {selection:
+    result})}`` (read by :func:`woundheal.claims._data.sel`); None otherwise."""
+
+    cache: dict | None = None
+
+
+SELECTIONS = _Selections()
+
+
+@contextmanager
+def selection_cache():
+    """Inside the block, :func:`woundheal.claims._data.sel` returns the same object for the same
+    selection of the same object. The checks select the same grid cells of the same summaries
+    again and again (489 distinct of 5,420 selections in a paper-scale report) and an xarray
+    selection costs per variable (about 170 in a summary), so this takes the report from 25 to
+    about 12 s. Safe because no check modifies a Dataset it selected; the cache keeps each
+    source object alive, so an id is never reused while the block lasts. Nested blocks share
+    the outermost cache."""
+    outer = SELECTIONS.cache
+    if outer is None:
+        SELECTIONS.cache = {}
+    try:
+        yield
+    finally:
+        if outer is None:
+            SELECTIONS.cache = None
+
+
 def evaluate(data: Mapping, ids: Iterable[str] | None = None, variants: bool = True) -> list[ClaimResult]:
     """Every claim of the catalogue (or ``ids``) on ``data`` = ``{figure: {sweep: Dataset}}``.
 
     With ``variants``, each claim is evaluated again for every sensitivity-variant label found
     in the summaries (sweeps named ``<sweep>__<label>``) whose sweeps it reads; those rows carry
     ``variant = label`` and follow the primary row."""
-    from ._data import selection_cache  # _data imports this module
-
     ids = list(ids) if ids is not None else [c[0] for c in CATALOGUE]
     tags = Summaries(data).variants() if variants else []
     out = []

@@ -6,11 +6,11 @@ from __future__ import annotations
 
 import hashlib
 import math
-from contextlib import contextmanager
 
 import numpy as np
 from scipy import stats
 
+from . import _core
 from ._core import NotRun, Part, fmt
 
 ALPHA = 0.05
@@ -52,29 +52,6 @@ def _match(values, v):
     return None
 
 
-#: while :func:`selection_cache` is active: ``{id(obj): (obj, {selection: result})}``
-_SEL_CACHE: dict | None = None
-
-
-@contextmanager
-def selection_cache():
-    """Inside the block, :func:`sel` returns the same object for the same selection of the same
-    object. The checks select the same grid cells of the same summaries again and again (489
-    distinct of 5,420 selections in a paper-scale report) and an xarray selection costs per
-    variable (about 170 in a summary), so this takes the report from 25 to about 11 s. Safe because
-    no check modifies a Dataset it selected; the cache keeps each source object alive, so an id
-    is never reused while the block lasts. Nested blocks share the outermost cache."""
-    global _SEL_CACHE
-    outer = _SEL_CACHE
-    if outer is None:
-        _SEL_CACHE = {}
-    try:
-        yield
-    finally:
-        if outer is None:
-            _SEL_CACHE = None
-
-
 def sel(obj, **kw):
     """``obj.sel`` by value with a tolerance; NotRun naming the missing value."""
     out = {}
@@ -86,7 +63,7 @@ def sel(obj, **kw):
         if m is None:
             raise NotRun(f"{d} = {v} not in the grid (values: {', '.join(str(x) for x in vals)})")
         out[d] = m
-    cache = _SEL_CACHE
+    cache = _core.SELECTIONS.cache
     if cache is None:
         return obj.sel(out)
     entry = cache.get(id(obj))
