@@ -105,12 +105,12 @@ def counts() -> list[str]:
         cfg = configuration.load_config(overrides={"scale": scale})
         tab = grid.run_table(cfg)
         n_batches = len(batches.config_batches(cfg))
-        batch = int(cfg.get("batch_size", 5))
-        jobs = sum(len(grid.replicate_chunks(n, batch)) for n in tab.n_replicates)
+        jobs = len(batches.config_simulation_batches(cfg))
         undup = sum(grid.expand_grid(cfg, f).drop_duplicates(["run_id", "replicate"]).shape[0]
                     for f in grid.figure_names(cfg))
         lines.append(f"  {scale:5s}: {len(tab):4d} points, {int(tab.n_replicates.sum()):5d} runs "
-                     f"({undup} before dedup across figures), {jobs} simulation jobs + "
+                     f"({undup} before dedup across figures), {jobs} simulation jobs "
+                     f"(batch_size {cfg.get('batch_size', batches.DEFAULT_BATCH_RUNS)}) + "
                      f"{len(tab)} point summaries in {n_batches} jobs "
                      f"(summary_batch_size {cfg.get('summary_batch_size', batches.DEFAULT_BATCH_POINTS)})")
     return lines
@@ -122,12 +122,19 @@ def measured(results: Path) -> list[str]:
 
     lines, over, sims = [], [], []
     for b in sorted((results / "benchmarks" / "simulate").glob("*.tsv")):
-        rid, tag = b.stem.split(".")
-        a, z = (int(x) for x in tag[1:].split("-"))
         wall = float(b.read_text().splitlines()[1].split("\t")[0])
+        if "." in b.stem:  # one point's replicate chunk: <run id>.r<first>-<last>
+            rid, tag = b.stem.split(".")
+            a, z = (int(x) for x in tag[1:].split("-"))
+            files = [results / "runs" / rid / f"rep{k}.nc" for k in range(a, z + 1)]
+        else:  # a simulation batch: its log names every run it wrote ("rep k (seed s) -> path")
+            log = results / "logs" / "simulate" / f"{b.stem}.log"
+            text = log.read_text(errors="replace") if log.exists() else ""
+            files = [results.parent / m for m in re.findall(r"\) -> (\S+\.nc)$", text, re.M)]
+            if not files:
+                continue
         sim = 0.0
-        for k in range(a, z + 1):
-            f = results / "runs" / rid / f"rep{k}.nc"
+        for f in files:
             if not f.exists():
                 break
             with xr.open_dataset(f) as ds:
@@ -202,7 +209,7 @@ def main(argv=None) -> int:
     ap.add_argument("--steps", type=int, default=100, help="steps of a default run to time")
     ap.add_argument("--results", type=Path, default=None, help="a finished results/ folder")
     a = ap.parse_args(argv)
-    print("runs and jobs per scale (batch_size replicates per simulation job):")
+    print("runs and jobs per scale (at most batch_size runs per simulation job):")
     print("\n".join(counts()))
     with tempfile.TemporaryDirectory() as tmp:
         s = startup(Path(tmp))

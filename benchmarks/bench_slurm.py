@@ -1,12 +1,12 @@
 """The small grid of tests/cluster (Fig 3 at the tiny scale, 2 replicates, 1.5 simulated min: 12
 runs, 6 point summaries, one figure; ``--target fig2``: the 12-point grid docs/cluster.md
 measured) locally (-j2) and through a real single-node SLURM
-(tests/cluster/start_slurm.sh) with the slurm profile, with and without job groups; prints the
-wall times and the overhead per SLURM job.
+(tests/cluster/start_slurm.sh) with the slurm profile, with and without job groups (a figure's
+summary and render in one job); prints the wall times and the overhead per SLURM job.
 
     python benchmarks/bench_slurm.py                   # needs root; ~15 min on 2 shared cores
     python benchmarks/bench_slurm.py --modes grouped   # some of: local grouped ungrouped
-    python benchmarks/bench_slurm.py --target fig2 --group-points 6   # docs/cluster.md's grid
+    python benchmarks/bench_slurm.py --target fig2 --batch-size 12    # 12 runs per simulation job
 
 "Ungrouped" runs a copy of the workflow with the rules' `group:` lines removed (the profile's
 groups cannot be switched off from the command line: rule-level groups win), so every rule is
@@ -29,8 +29,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from tests.cluster.conftest import (GRID_TARGET, GROUP_POINTS, HERE, PROFILE,  # noqa: E402
-                                    make_workdir, snakemake)
+from tests.cluster.conftest import (GRID_TARGET, HERE, PROFILE, make_workdir,  # noqa: E402
+                                    snakemake)
 
 STATUS = ["--slurm-init-seconds-before-status-checks", "2", "--jobs", "2"]
 
@@ -78,7 +78,8 @@ def slurm_jobs(since: set[str]):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--modes", nargs="+", default=["local", "grouped", "ungrouped"])
-    ap.add_argument("--group-points", type=int, default=GROUP_POINTS)
+    ap.add_argument("--batch-size", type=int, default=None,
+                    help="runs per simulation job (the config's batch_size by default)")
     ap.add_argument("--target", default=GRID_TARGET, help="the figure of the small grid")
     a = ap.parse_args(argv)
     tmp = Path(tempfile.mkdtemp(prefix="bench_slurm-"))
@@ -93,13 +94,13 @@ def main(argv=None):
             started = True
         res = {}
         for mode in a.modes:
-            wd = make_workdir(tmp / mode)
+            wd = make_workdir(tmp / mode, **({"batch_size": a.batch_size} if a.batch_size else {}))
             if mode == "local":
                 _, wall = snakemake(wd, "-j2", "--scheduler", "greedy", "--", a.target, timeout=3600)
                 res[mode] = dict(wall=wall, rules=rule_seconds(wd))
                 print(f"local -j2: {wall:.1f} s wall; rules' own wall {res[mode]['rules']:.1f} s", flush=True)
                 continue
-            extra = ["--group-components", f"point={a.group_points}", "figure=1"]
+            extra = []
             if mode == "ungrouped":
                 # snakemake() passes the repository's Snakefile first; a second -s wins
                 extra = ["-s", str(ungrouped_workflow(wd))]

@@ -21,7 +21,7 @@ seeds:
   base: 20240607        # all seeds derive from this (woundheal.pipeline.grid.seed_for)
   common: true          # common random numbers: replicate k has the same seed in every grid cell (A46)
 
-batch_size: 5           # replicates of one parameter point simulated in one job (one process)
+batch_size: 20          # runs (replicates of points used by the same figures) simulated in one job (one process)
 # points summarized in one job (one process, its start-up paid once; results/summaries/<batch>.nc):
 # points used by the same figures, at most this many together (woundheal.pipeline.batches)
 summary_batch_size: 16

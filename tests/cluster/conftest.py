@@ -23,13 +23,11 @@ HERE = Path(__file__).resolve().parent
 PROFILE = ROOT / "config" / "profiles" / "slurm"
 
 # The small grid: Fig 3 at the tiny scale (6 points, one sweep with tractions) with 2 replicates
-# and 1.5 simulated minutes: 12 simulations in 6 simulation jobs, their summaries in one job, one figure.
-# Per-job start-up, not simulation, sets its time (about 2 s a job), so it is kept small.
+# and 1.5 simulated minutes: 12 simulations in 2 simulation jobs (batches of at most the config's
+# batch_size = 20 runs of points used by the same figures: 8 and 4 runs), their summaries, one
+# figure. Per-job start-up, not simulation, sets its time (about 2 s a job), so it is kept small.
 GRID_TARGET = "fig3"
 GRID_SCALE = {"max_replicates": 2, "held": {"t_max": 1.5, "relax_time": 1.0, "N": 40}}
-# for the small grid, 3 points per SLURM job: two point groups, which the 2-CPU test node runs
-# side by side (cores: 1 per group job), then one figure job
-GROUP_POINTS = 3
 # the executor plugin's first status check comes 40 s after a submission by default (sensible on
 # a real cluster, where jobs last minutes); a test cluster answers in milliseconds
 TEST_FLAGS = ["--slurm-init-seconds-before-status-checks", "2", "--jobs", "2"]
@@ -45,21 +43,24 @@ def _skip(reason):
     pytest.skip(reason)
 
 
-def grid_config() -> dict:
-    """The repository's config with the small grid's scale (`tiny`, changed as GRID_SCALE)."""
+def grid_config(**overrides) -> dict:
+    """The repository's config with the small grid's scale (`tiny`, changed as GRID_SCALE) and
+    the top-level ``overrides``."""
     cfg = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
     cfg["scale"] = "tiny"
     cfg["scales"]["tiny"].update(GRID_SCALE)
+    cfg.update(overrides)
     return cfg
 
 
-def make_workdir(path: Path) -> Path:
+def make_workdir(path: Path, **overrides) -> Path:
     """A working directory with the repository's config files (rules read some of them, e.g.
-    config/accuracy.yaml, relative to the working directory) and the small grid's config.yaml."""
+    config/accuracy.yaml, relative to the working directory) and the small grid's config.yaml
+    (with the top-level ``overrides``)."""
     (path / "config").mkdir(parents=True, exist_ok=True)
     for f in (ROOT / "config").glob("*.yaml"):
         shutil.copy(f, path / "config" / f.name)
-    (path / "config" / "config.yaml").write_text(yaml.safe_dump(grid_config(), sort_keys=False))
+    (path / "config" / "config.yaml").write_text(yaml.safe_dump(grid_config(**overrides), sort_keys=False))
     return path
 
 

@@ -81,7 +81,17 @@ def test_snakemake_callables():
     both = cluster.summarize_batch_runtime(runs, batches)(B("bAB"), 1)
     assert both >= cluster.summarize_batch_runtime(runs, batches)(B("bB"), 1)
     assert cluster.simulate_mem(runs)(b, 1) >= 1.3 * 1022   # covers the measured substrate-every-step job
+    # a simulation batch (a rule per batch, no wildcards): the largest run's memory, one start-up
+    # and every run's time
+    pa, pb = (runs["rA"], 5), (runs["rB"], 3)
+    mem, rt = cluster.simulate_batch_mem([pa, pb]), cluster.simulate_batch_runtime([pa, pb])
+    assert mem(None, 1) == cluster.simulate_mem_mb(runs["rB"]) and mem(None, 2) >= 2 * mem(None, 1) - 100
+    assert rt(None, 1) >= max(cluster.simulate_runtime_min(*pa), cluster.simulate_runtime_min(*pb))
+    assert rt(None, 1) <= cluster.simulate_runtime_min(*pa) + cluster.simulate_runtime_min(*pb)
+    assert rt(None, 2) >= 2 * rt(None, 1) - 1
+    assert cluster.simulate_batch_runtime_min([(runs["rA"], 5)]) == cluster.simulate_runtime_min(runs["rA"], 5)
     rules = Path(__file__).resolve().parents[2] / "workflow" / "rules"
-    text = (rules / "simulate.smk").read_text() + (rules / "summarize.smk").read_text()
-    for name in ("simulate_mem(", "simulate_runtime(", "summarize_batch_mem(", "summarize_batch_runtime("):
+    text = "".join((rules / f).read_text() for f in ("simulate.smk", "summarize.smk", "videos.smk"))
+    for name in ("simulate_batch_mem(", "simulate_batch_runtime(", "simulate_mem(", "simulate_runtime(",
+                 "summarize_batch_mem(", "summarize_batch_runtime("):
         assert f"cluster.{name}" in text, name

@@ -16,24 +16,24 @@ import pytest
 import xarray as xr
 
 from woundheal.io.netcdf import read_summary
-from woundheal.pipeline.batches import batch_of, config_batches
+from woundheal.pipeline.batches import batch_of, config_batches, config_simulation_batches
 from woundheal.pipeline.configuration import load_config
 from woundheal.pipeline.grid import run_table
 
-from .conftest import (GRID_TARGET, GROUP_POINTS, PROFILE, TEST_FLAGS, kill_group, make_workdir,
-                       snakemake, snakemake_cmd, snakemake_env, squeue, tail)
+from .conftest import (GRID_TARGET, PROFILE, TEST_FLAGS, kill_group, make_workdir, snakemake,
+                       snakemake_cmd, snakemake_env, squeue, tail)
 
 pytestmark = pytest.mark.slow
 
-# the cancel test packs 2 points per group (3 groups, two at a time on the 2-CPU node), so that
-# the rerun redoes one short group rather than half the grid
-CANCEL_POINTS = 2
+# the cancel test simulates 4 runs (2 points) per job (3 jobs, two at a time on the 2-CPU node),
+# so that the rerun redoes one short job rather than half the grid
+CANCEL_BATCH_RUNS = 4
 
 
-def slurm_args(points=GROUP_POINTS, targets=(GRID_TARGET,)):
-    """The profile, the test cluster's status interval and job limit, ``points`` per group."""
-    return ["--profile", str(PROFILE), *TEST_FLAGS, "--group-components", f"point={points}",
-            "figure=1", "--", *targets]
+def slurm_args(targets=(GRID_TARGET,)):
+    """The profile (simulation and summary batches each a SLURM job, a figure's summary and
+    render one group job), the test cluster's status interval and job limit."""
+    return ["--profile", str(PROFILE), *TEST_FLAGS, "--", *targets]
 
 
 def assert_same_summary(a: Path, b: Path):
@@ -95,12 +95,12 @@ def test_small_grid_on_slurm_matches_local(slurm, local_grid, tmp_path):
     wd = make_workdir(tmp_path / "grid_slurm")
     r, wall = snakemake(wd, *slurm_args())
     out = r.stdout
-    # the jobs really went through SLURM, grouped (6 points at 3 per group, and the figure's two
-    # rules: 3 SLURM jobs for 14 rule jobs), and nothing is left in the queue
+    # the jobs really went through SLURM (12 runs in 2 simulation batches, their summaries, and
+    # the figure's two rules in one group job), and nothing is left in the queue
     n_sbatch = out.count("has been submitted with SLURM jobid")
-    assert 2 <= n_sbatch <= 5, out[-4000:]
+    assert 3 <= n_sbatch <= 6, out[-4000:]
     print(f"\nsmall grid ({len(expected_runs(wd))} runs): local -j2 {wall_local:.1f} s, "
-          f"SLURM {wall:.1f} s in {n_sbatch} SLURM jobs ({GROUP_POINTS} points per group)")
+          f"SLURM {wall:.1f} s in {n_sbatch} SLURM jobs")
     assert not [j for j in squeue("i", "T") if j["T"] in ("PENDING", "RUNNING")]
 
     res, res_local = wd / "results", wd_local / "results"
@@ -114,14 +114,19 @@ def test_small_grid_on_slurm_matches_local(slurm, local_grid, tmp_path):
         assert np.array_equal(png_pixels(png), png_pixels(png_local))
 
 
-def job_points(wd: Path, jobid: str) -> list[str]:
-    """The run ids of the points a group job runs, from its SLURM log (the job's command line)."""
+def job_runs(wd: Path, jobid: str) -> list[Path]:
+    """The trajectories a simulation job writes: its batch, from its SLURM log (the job's
+    command line names the rule simulate_<batch>), looked up in the config's batches."""
     logs = list((wd / ".snakemake" / "slurm_logs").rglob(f"{jobid}.log"))
     if not logs:
         return []
     head = logs[0].read_text(errors="replace")[:20000]
     cmd = next((ln for ln in head.splitlines() if "--target-jobs" in ln), "")
-    return sorted(set(re.findall(r"run_id=(r[0-9a-f]{10})", cmd)))
+    m = re.search(r"simulate_(b[0-9a-f]{10})", cmd)
+    if not m:
+        return []
+    batch = config_simulation_batches(load_config(wd / "config" / "config.yaml"))[m.group(1)]
+    return [wd / "results" / "runs" / r / f"rep{k}.nc" for r, ks in batch for k in ks]
 
 
 def wait_for(cond, timeout, what, proc, log):
@@ -139,13 +144,10 @@ def wait_for(cond, timeout, what, proc, log):
 
 def test_cancelled_job_is_completed_by_rerun(slurm, local_grid, tmp_path):
     wd_local, _ = local_grid
-    wd = make_workdir(tmp_path / "grid_cancel")
+    wd = make_workdir(tmp_path / "grid_cancel", batch_size=CANCEL_BATCH_RUNS)
     want = expected_runs(wd)
     # the grid's point summaries (not the figure: one SLURM job less in each invocation)
     targets = summary_targets(wd)
-    reps_of = {}
-    for f in want:
-        reps_of.setdefault(f.parent.name, []).append(f)
     log = wd / "snakemake.cancel.out"
     old = {j["i"] for j in squeue("i")}  # finished jobs of the other test stay listed 10 min
 
@@ -153,17 +155,17 @@ def test_cancelled_job_is_completed_by_rerun(slurm, local_grid, tmp_path):
         return [j for j in squeue("i", "T") if j["i"] not in old]
 
     with open(log, "w") as fh:
-        proc = subprocess.Popen(snakemake_cmd(wd, *slurm_args(CANCEL_POINTS, targets)), cwd=wd,
+        proc = subprocess.Popen(snakemake_cmd(wd, *slurm_args(targets)), cwd=wd,
                                 stdout=fh, stderr=subprocess.STDOUT, env=snakemake_env(),
                                 start_new_session=True)
     try:
-        # a SLURM job mid-run: running, with at least one of its points finished (every
-        # trajectory written) and at least one not
+        # a SLURM simulation job mid-run: running, with at least one of its runs finished
+        # (trajectory written) and at least one not
         def running_with_progress():
             for j in sorted((j for j in jobs() if j["T"] == "RUNNING"), key=lambda j: int(j["i"])):
-                pts = job_points(wd, j["i"])
-                done = [p for p in pts if p in reps_of and all(f.exists() for f in reps_of[p])]
-                if 1 <= len(done) < len(pts):
+                runs = job_runs(wd, j["i"])
+                done = [f for f in runs if f.exists()]
+                if 1 <= len(done) < len(runs):
                     return j["i"], done
             return None
 
@@ -176,23 +178,24 @@ def test_cancelled_job_is_completed_by_rerun(slurm, local_grid, tmp_path):
         raise
     text = log.read_text(errors="replace")
     assert rc != 0, f"the workflow did not notice the cancelled job {victim}:\n{text[-4000:]}"
-    # the plugin reports the group job as failed, naming its SLURM log (<jobid>.log)
+    # the plugin reports the simulation job as failed, naming its SLURM log (<jobid>.log)
     assert f"SLURM jobid {victim} " in text, text[-4000:]
-    assert "Error in group" in text and f"/{victim}.log" in text.split("Error in group")[-1], text[-4000:]
+    assert "Error in rule simulate_" in text, text[-4000:]
+    assert f"/{victim}.log" in text.split("Error in rule simulate_")[-1], text[-4000:]
 
     # what survived the failed invocation: finished runs of the other jobs
     before = trajectories(wd)
     missing = [f for f in want if f not in before]
     assert missing, "every run finished although a job was cancelled mid-run"
     assert_readable(before)  # no corrupt trajectory left where Snakemake will not look again
-    # the points the cancelled job had finished are members of a failed group job
-    kept_done = [p for p in victim_done if (wd / "results" / "runs" / p / "rep0.nc") in before]
+    # the runs the cancelled job had finished are outputs of a failed job
+    kept_done = [f for f in victim_done if f in before]
     print(f"\ncancelled SLURM job {victim} with {len(at_cancel)}/{len(want)} trajectories on disk, "
-          f"{len(victim_done)} of its points finished; after the failed invocation {len(before)} "
-          f"kept, {len(missing)} to redo; of the cancelled job's finished points {len(kept_done)} "
+          f"{len(victim_done)} of its runs finished; after the failed invocation {len(before)} "
+          f"kept, {len(missing)} to redo; of the cancelled job's finished runs {len(kept_done)} "
           f"kept, {len(victim_done) - len(kept_done)} removed by Snakemake")
 
-    r, wall = snakemake(wd, *slurm_args(CANCEL_POINTS, targets))
+    r, wall = snakemake(wd, *slurm_args(targets))
     after = trajectories(wd)
     assert sorted(after) == sorted(want)
     # finished runs were not redone: same file (inode) and same modification time

@@ -1,7 +1,7 @@
 """`snakemake -n` of the full paper-scale DAG lists the runs the run table expects."""
 import re
 
-from woundheal.pipeline.batches import config_batches
+from woundheal.pipeline.batches import BATCH_PATTERN, DEFAULT_BATCH_RUNS, config_batches, config_simulation_batches
 from woundheal.pipeline.grid import figure_names, run_table
 
 from .conftest import snakemake, workdir_with_config
@@ -19,13 +19,10 @@ def job_stats(text):
     return stats
 
 
-def runs_in(stats):
-    n = 0
-    for rule, count in stats.items():
-        m = re.match(r"simulate_rep(\d+)_(\d+)$", rule)
-        if m:
-            n += count * (int(m.group(2)) - int(m.group(1)) + 1)
-    return n
+def simulation_rules(stats):
+    """{batch: count} of the simulation rules (one per batch, ``simulate_<batch>``)."""
+    return {rule[len("simulate_"):]: count for rule, count in stats.items()
+            if re.fullmatch(f"simulate_{BATCH_PATTERN}", rule)}
 
 
 def test_paper_dag_dry_run(tmp_path, config):
@@ -33,11 +30,16 @@ def test_paper_dag_dry_run(tmp_path, config):
     r = snakemake(wd, "-n", timeout=600)
     stats = job_stats(r.stdout)
     table = run_table(config)
-    n_runs = runs_in(stats)
+    sims = config_simulation_batches(config)
+    jobs = simulation_rules(stats)
+    n_runs = sum(len(reps) for b in jobs for _, reps in sims[b])
     print(f"\nsnakemake -n (paper scale): {stats.get('total')} jobs, {n_runs} simulation runs in "
-          f"{sum(c for k, c in stats.items() if k.startswith('simulate_'))} simulation jobs, "
-          f"{stats.get('summarize_batch')} jobs of point summaries")
+          f"{sum(jobs.values())} simulation jobs, {stats.get('summarize_batch')} jobs of point summaries")
+    # every batch is one job, and the jobs simulate every run once, at most batch_size each
+    assert set(jobs) == set(sims) and set(jobs.values()) == {1}
     assert n_runs == table.n_replicates.sum() == 1650
+    assert max(sum(map(len, (r for _, r in m))) for m in sims.values()) <= config.get("batch_size", DEFAULT_BATCH_RUNS)
+    assert len(jobs) < 1650 / 15
     batches = config_batches(config)
     assert stats["summarize_batch"] == len(batches) < len(table) / 8
     assert sum(map(len, batches.values())) == len(table)

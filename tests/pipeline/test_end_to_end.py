@@ -4,7 +4,9 @@ import pytest
 import xarray as xr
 
 from woundheal.io.netcdf import read_summary
-from woundheal.pipeline.grid import seed_for
+from woundheal.pipeline.batches import config_simulation_batches
+from woundheal.pipeline.configuration import load_config
+from woundheal.pipeline.grid import run_table, seed_for
 
 from .conftest import snakemake
 
@@ -18,8 +20,14 @@ def test_tiny_fig1(tiny_run):
     assert len(runs) == 5
     for f in ("fig1/fig1.png", "fig1/fig1.pdf", "fig1/summary.nc"):
         assert (res / f).stat().st_size > 0, f
-    assert len(list(res.glob("benchmarks/simulate/*.tsv"))) == 5
-    assert len(list(res.glob("logs/simulate/*.log"))) == 5
+    # one simulation job per batch of runs of points used by the same figures: 4 for fig1's 5 runs
+    cfg = load_config(wd / "config" / "config.yaml", {"scale": "tiny"})
+    fig1 = set(run_table(cfg, ["fig1"]).run_id)
+    want = {b for b, m in config_simulation_batches(cfg).items() if {r for r, _ in m} & fig1}
+    assert {f.stem for f in res.glob("benchmarks/simulate/*.tsv")} == want and len(want) == 4
+    assert {f.stem for f in res.glob("logs/simulate/*.log")} == want
+    logged = "".join(f.read_text() for f in res.glob("logs/simulate/*.log"))
+    assert all(f"-> results/runs/{f.parent.name}/{f.name}" in logged for f in runs)
     with xr.open_dataset(runs[0]) as ds:
         assert ds.attrs["run_id"] == runs[0].parent.name
         assert int(ds.attrs["seed"]) == seed_for({}, 0)

@@ -4,7 +4,7 @@ import json
 import pytest
 
 from woundheal import Params
-from woundheal.pipeline.grid import (expand_grid, figure_names, point_params, replicate_chunks, run_id,
+from woundheal.pipeline.grid import (expand_grid, figure_names, point_params, run_id,
                                      run_table, sweeps_of)
 
 
@@ -102,9 +102,3 @@ def test_scales_reduce_the_dag(config):
     assert ns == {50, 250}
     print(f"\nruns: paper {paper.n_replicates.sum()}, quick {quick.n_replicates.sum()}, "
           f"tiny {tiny.n_replicates.sum()}")
-
-
-def test_replicate_chunks():
-    assert replicate_chunks(10, 5) == [(0, 5), (5, 10)]
-    assert replicate_chunks(6, 5) == [(0, 5), (5, 6)]
-    assert replicate_chunks(1, 5) == [(0, 1)]

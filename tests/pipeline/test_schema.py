@@ -79,7 +79,7 @@ def test_snakemake_stops_naming_the_key(tmp_path):
 # validate names the key only inside a dump of the schema (the whole schema for an unknown key)
 @pytest.mark.parametrize("mutate, message", [
     (lambda c: c.update(scael="quick"), "scael: unknown key; did you mean scale, scales? (allowed here: "),
-    (lambda c: c.update(batch_size=0), "batch_size = 0: out of range, allowed >= 1 (replicates of"),
+    (lambda c: c.update(batch_size=0), "batch_size = 0: out of range, allowed >= 1 (runs per simulation job"),
     (lambda c: c.update(series_dt=-1), "series_dt = -1: out of range, allowed > 0"),
     (lambda c: c.update(scale="huge"), "scale = 'huge': must be one of paper, quick, tiny, ci"),
     (lambda c: c.update(trajectory_compression="zstd"),

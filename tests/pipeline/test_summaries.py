@@ -1,4 +1,4 @@
-"""run_point (batched replicates, seeds, logs), per-run and per-figure summaries, and the
+"""run_point and run_batch (batched replicates, seeds, logs), per-run and per-figure summaries, and the
 fallback summary when woundheal.observables fails."""
 import json
 
@@ -9,7 +9,7 @@ import xarray as xr
 
 from woundheal.io.netcdf import read_summary
 from woundheal.pipeline.grid import run_id, seed_for
-from woundheal.pipeline.runs import run_point
+from woundheal.pipeline.runs import run_batch, run_point
 from woundheal.pipeline.summaries import summarize_batch, summarize_figure, summarize_point, summarize_run
 
 TINY = dict(N=30, t_max=1.0, relax_time=0.5, strain_energy_every=1)  # 17 steps, 2 frames
@@ -31,6 +31,39 @@ def test_run_point_writes_each_replicate_with_its_seed(point_runs):
     log = (d / "log.txt").read_text()
     assert "rep 0 done" in log and "rep 1 done" in log
     assert not list(d.glob("*.tmp-*"))
+
+
+def test_run_batch_writes_the_same_runs_as_run_point(point_runs, tmp_path):
+    """A batch of two points in one process, one log: the runs are those of run_point (same
+    seeds, bit-identical trajectories), whatever else the process ran before them."""
+    d, _ = point_runs
+    other = dict(TINY, N=36)
+    rid, rid2 = d.name, run_id(other)
+    outs = [tmp_path / rid / "rep0.nc", tmp_path / rid2 / "rep0.nc", tmp_path / rid2 / "rep1.nc",
+            tmp_path / rid / "rep1.nc"]
+    written = run_batch([dict(params=TINY, replicates=[0], out=outs[:1]),
+                         dict(params=other, replicates=[0, 1], out=outs[1:3]),
+                         dict(params=TINY, replicates=[1], out=outs[3:])], log_path=tmp_path / "b.log")
+    assert written == outs
+    for k in (0, 1):
+        with xr.open_dataset(d / f"rep{k}.nc") as a, xr.open_dataset(tmp_path / rid / f"rep{k}.nc") as b:
+            xr.testing.assert_identical(a.drop_attrs(), b.drop_attrs())  # attrs: wall times differ
+            assert a.attrs["seed"] == b.attrs["seed"] and a.attrs["params"] == b.attrs["params"]
+    for k in (0, 1):
+        with xr.open_dataset(tmp_path / rid2 / f"rep{k}.nc") as ds:
+            assert int(ds.attrs["seed"]) == seed_for(other, k) and ds.attrs["run_id"] == rid2
+    log = (tmp_path / "b.log").read_text()
+    assert "batch of 3 point(s), 4 run(s)" in log and "4 run(s) of 3 point(s) simulated" in log
+    assert log.count(" done: ") == 4
+
+
+def test_run_batch_checks_every_point_before_running(tmp_path):
+    with pytest.raises(ValueError, match="2 replicates but 1 output paths"):
+        run_batch([dict(params=TINY, replicates=[0], out=[tmp_path / "a.nc"]),
+                   dict(params=TINY, replicates=[1, 2], out=[tmp_path / "b.nc"])])
+    with pytest.raises(ValueError, match="on_error"):
+        run_batch([dict(params=TINY, replicates=[0], out=[tmp_path / "a.nc"])], on_error="skip")
+    assert not list(tmp_path.iterdir())
 
 
 def test_run_point_refuses_an_unknown_compression_before_running(tmp_path):

@@ -11,6 +11,7 @@ import pytest
 
 from woundheal.figures import video
 from woundheal.pipeline.configuration import load_config
+from woundheal.pipeline.batches import config_simulation_batches
 from woundheal.pipeline.grid import ConfigError, expand_grid, run_table
 from woundheal.pipeline.runs import failed_run
 from woundheal.pipeline.videos import (VIDEO_RUNS_DIR, VIDEO_SETTINGS, check_videos, render_video_job,
@@ -229,7 +230,7 @@ def test_explicit_params_panel(config):
 
 
 # ------------------------------------------------------------------ Snakemake
-def test_dry_run_lists_the_render_jobs(tmp_path):
+def test_dry_run_lists_the_render_jobs(tmp_path, config):
     wd = workdir_with_config(tmp_path)
     r = snakemake(wd, "-n", "videos", timeout=600)
     stats = job_stats(r.stdout)
@@ -242,7 +243,10 @@ def test_dry_run_lists_the_render_jobs(tmp_path):
     r = snakemake(wd, "-n", "video_s6", timeout=600)
     stats = job_stats(r.stdout)
     assert stats.get("render_video_s6") == 1 and "render_video_s1" not in stats
-    assert sum(c for k, c in stats.items() if k.startswith("simulate_")) == 2
+    # only the simulation batches that hold its panels' runs (replicate 0 of 2 points)
+    panels = {p["run_id"] for p in check_videos(config)["s6"]}
+    want = {b for b, m in config_simulation_batches(config).items() if any(r in panels and 0 in ks for r, ks in m)}
+    assert {k[len("simulate_"):] for k in stats if k.startswith("simulate_")} == want and len(panels) == 2
     # `all` includes the videos; tiny scale simulates the dropped points for the videos alone
     r = snakemake(wd, "-n", "--config", "scale=tiny", timeout=600)
     stats = job_stats(r.stdout)

@@ -26,15 +26,8 @@ FIGURES = grid.figure_names(config)
 GRIDS = {f: grid.expand_grid(config, f) for f in FIGURES}
 RUNS = grid.run_table(config)
 RUN = {r.run_id: r._asdict() for r in RUNS.itertuples(index=False)}
-BATCH = int(config.get("batch_size", 5))
 SEEDS = config["seeds"]
 SERIES_DT = float(config.get("series_dt", 0.6))
-
-# replicate chunks: one simulation job per (point, chunk); a rule per distinct chunk
-CHUNKS = {}
-for _rid, _row in RUN.items():
-    for _c in grid.replicate_chunks(_row["n_replicates"], BATCH):
-        CHUNKS.setdefault(_c, []).append(_rid)
 
 
 wildcard_constraints:
@@ -60,11 +53,14 @@ def figure_points(figure):
 
 # sweeps that copy another figure's sweep (same rows): read from that figure's summary
 REUSED = {f: grid.reused_sweeps(config, f, GRIDS) for f in FIGURES}
+# the points each figure stacks itself (not those of the sweeps it copies)
+OWN = batches.own_points(GRIDS, REUSED)
 
-
-# point summaries, a batch of points per job (woundheal.pipeline.batches): points used by the
-# same figures, at most summary_batch_size together
-SUMMARY_BATCHES = batches.config_batches(config, GRIDS)
+# simulations and point summaries in batches (woundheal.pipeline.batches) of points used by the
+# same figures: at most batch_size runs per simulation job, summary_batch_size points per summary
+SIM_BATCHES = batches.config_simulation_batches(
+    config, GRIDS, REUSED, n_replicates={r: row["n_replicates"] for r, row in RUN.items()})
+SUMMARY_BATCHES = batches.config_batches(config, GRIDS, REUSED)
 BATCH_OF = batches.batch_of(SUMMARY_BATCHES)
 
 
@@ -75,9 +71,7 @@ def batch_file(batch):
 def figure_summary_inputs(figure):
     """The point-summary batches of the figure's own sweeps and the figure summaries it copies
     from."""
-    g = GRIDS[figure]
-    own = g[~g["sweep"].isin(list(REUSED[figure]))]["run_id"]
-    files = dict.fromkeys(batch_file(BATCH_OF[r]) for r in own)
+    files = dict.fromkeys(batch_file(BATCH_OF[r]) for r in OWN[figure])
     files.update(dict.fromkeys(f"results/{rf}/summary.nc" for rf, _ in REUSED[figure].values()))
     return list(files)
 

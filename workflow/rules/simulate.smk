@@ -1,44 +1,39 @@
-# One job per parameter point and chunk of at most `batch_size` replicates: the replicates run
-# in one process (imports and the numba cache are paid once), each to its own netCDF.
-# Rules are generated per distinct replicate chunk (rep0-4, rep5-9, ...) because a rule's
-# outputs are fixed; the run_id constraint routes each point to its chunks.
+# One job per simulation batch (woundheal.pipeline.batches): at most `batch_size` runs of points
+# used by the same figures, in one process (imports and the numba cache are paid once), each run
+# to its own netCDF. A rule per batch, because a rule's outputs are fixed by its wildcards and a
+# batch's outputs lie in several points' folders.
 
 localrules:
     run_index,
 
-# resource estimates per job from the measured benchmark files (docs/cluster.md); `group:`
-# packs a point's simulations and its summary into one SLURM job (config/profiles/slurm)
+# resource estimates per job from the measured benchmark files (docs/cluster.md); no `group:`:
+# on SLURM a batch is a job of its own, already minutes long at paper scale
 from woundheal.pipeline import cluster
 
 
-for (_start, _stop), _ids in CHUNKS.items():
-    _tag = f"r{_start}-{_stop - 1}"
+for _batch, _members in SIM_BATCHES.items():
 
     rule:
         name:
-            f"simulate_rep{_start}_{_stop - 1}"
+            f"simulate_{_batch}"
         output:
-            [f"results/runs/{{run_id}}/rep{k}.nc" for k in range(_start, _stop)],
-        wildcard_constraints:
-            run_id="|".join(_ids),
+            [f"results/runs/{r}/rep{k}.nc" for r, reps in _members for k in reps],
         params:
-            p=lambda w: grid.run_params(RUN[w.run_id]),
-            replicates=list(range(_start, _stop)),
+            points=[dict(params=grid.run_params(RUN[r]), replicates=list(reps),
+                         out=[f"results/runs/{r}/rep{k}.nc" for k in reps]) for r, reps in _members],
             seed_base=int(SEEDS["base"]),
             common=bool(SEEDS.get("common", True)),
             on_error=config.get("on_simulation_error", "record"),
         log:
-            f"results/logs/simulate/{{run_id}}.{_tag}.log",
+            f"results/logs/simulate/{_batch}.log",
         benchmark:
-            f"results/benchmarks/simulate/{{run_id}}.{_tag}.tsv"
+            f"results/benchmarks/simulate/{_batch}.tsv"
         threads: 1
         resources:
-            mem_mb=cluster.simulate_mem(RUN),
-            runtime=cluster.simulate_runtime(RUN, _stop - _start),
-        group:
-            "point"
+            mem_mb=cluster.simulate_batch_mem([(RUN[r], len(reps)) for r, reps in _members]),
+            runtime=cluster.simulate_batch_runtime([(RUN[r], len(reps)) for r, reps in _members]),
         script:
-            "../scripts/simulate_point.py"
+            "../scripts/simulate_batch.py"
 
 
 rule run_index:

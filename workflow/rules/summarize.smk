@@ -20,8 +20,7 @@ rule summarize_batch:
     resources:
         mem_mb=cluster.summarize_batch_mem(RUN, SUMMARY_BATCHES),
         runtime=cluster.summarize_batch_runtime(RUN, SUMMARY_BATCHES),
-    # no `group:`: on SLURM a batch is a job of its own (in the simulations' group "point" it
-    # would join all its points' simulations into one group job)
+    # no `group:`: on SLURM a batch is a job of its own
     script:
         "../scripts/summarize_batch.py"
 

@@ -158,10 +158,10 @@ properties:
         type: boolean
         default: true
   batch_size:
-    description: replicates of one parameter point per simulation job
+    description: runs per simulation job (replicates of points used by the same figures; woundheal.pipeline.batches)
     type: integer
     minimum: 1
-    default: 5
+    default: 20
   summary_batch_size:
     description: parameter points summarized in one job (woundheal.pipeline.batches)
     type: integer

@@ -33,12 +33,10 @@ slurm-status-command: squeue
 default-resources:
   - runtime=10
   - mem_mb=1000
-# Job groups: the simulation jobs of one point form a "point" component (rule-level
-# `group: "point"` in workflow/rules); this many points go into one SLURM job. A paper-scale
-# point is 5-10 runs of 30-40 s CPU, 3-6 min: 5 points make a SLURM job of 15-30 min, against
-# about 30 s of per-job overhead (docs/cluster.md: choosing it for another scale, and the
-# measurements). Point summaries run in batches of up to summary_batch_size points, one SLURM
-# job per batch (no group).
+# Job groups: a figure's summary and render form a "figure" component (rule-level
+# `group: "figure"` in workflow/rules), one per SLURM job. Simulations need no group: one job
+# simulates a batch of at most batch_size runs (config.yaml, 20) of points used by the same
+# figures, a few minutes of CPU at paper scale (docs/cluster.md). Point summaries run in
+# batches of up to summary_batch_size points, one SLURM job per batch.
 group-components:
-  - point=5
   - figure=1

@@ -6,7 +6,10 @@ modules, so everything here runs and is tested without Snakemake (docs/pipeline.
   seeds (:func:`~.grid.seed_for`); the run table the workflow's DAG is built from.
 - :mod:`.configuration`: the config file read, checked against the schema and against the
   model's parameters (:func:`~.configuration.load_config`).
-- :mod:`.runs`: the replicates of one point simulated in one job (:func:`~.runs.run_point`).
+- :mod:`.runs`: the runs of one or more points simulated in one job (:func:`~.runs.run_batch`,
+  :func:`~.runs.run_point`).
+- :mod:`.batches`: which runs one simulation job simulates, which points one summary job
+  summarizes.
 - :mod:`.summaries`: per-point and per-figure summaries of the runs.
 - :mod:`.render`: a figure's trajectory fields and its PNG/PDF.
 - :mod:`.videos`: the videos' panels resolved to runs, and the render job of one video.

@@ -97,11 +97,26 @@ def simulate_mem_mb(run: Mapping, attempt: int = 1) -> int:
     return _round_mb(MEM_SAFETY * (BASE_MEM_MB + geo + sub) * attempt)
 
 
+def _run_s(run: Mapping) -> float:
+    """Estimated CPU seconds of one run of a point (tissue build and every step to t_max)."""
+    return _p(run).N * (TISSUE_S_PER_CELL + STEP_S_PER_CELL * max_steps(run))
+
+
 def simulate_runtime_min(run: Mapping, n_replicates: int, attempt: int = 1) -> int:
     """Time limit of a simulation job of ``n_replicates`` runs, in minutes."""
-    n_cells = _p(run).N
-    per_run = n_cells * (TISSUE_S_PER_CELL + STEP_S_PER_CELL * max_steps(run))
-    s = STARTUP_S + n_replicates * per_run
+    return simulate_batch_runtime_min([(run, n_replicates)], attempt)
+
+
+def simulate_batch_mem_mb(points, attempt: int = 1) -> int:
+    """Memory of a simulation batch, ``points`` = [(run-table row, replicates)]: runs go one
+    after the other, so the largest one counts."""
+    return max(simulate_mem_mb(run, attempt) for run, _ in points)
+
+
+def simulate_batch_runtime_min(points, attempt: int = 1) -> int:
+    """Time limit of a simulation batch, ``points`` = [(run-table row, replicates)], in minutes:
+    one start-up, then every run."""
+    s = STARTUP_S + sum(n * _run_s(run) for run, n in points)
     return max(2, int(math.ceil(SAFETY * s * attempt / 60.0)))
 
 
@@ -137,6 +152,15 @@ def simulate_mem(runs: Mapping):
 
 def simulate_runtime(runs: Mapping, n_replicates: int):
     return lambda wildcards, attempt: simulate_runtime_min(runs[wildcards.run_id], n_replicates, attempt)
+
+
+def simulate_batch_mem(points):
+    """``points``: [(run-table row, replicates)] of one simulation batch (a rule per batch)."""
+    return lambda wildcards, attempt: simulate_batch_mem_mb(points, attempt)
+
+
+def simulate_batch_runtime(points):
+    return lambda wildcards, attempt: simulate_batch_runtime_min(points, attempt)
 
 
 def summarize_batch_mem(runs: Mapping, batches: Mapping):

@@ -38,7 +38,7 @@ from ..model.params import CALIBRATION_VERSION
 __all__ = [
     "ConfigError", "figure_names", "scale_of", "sweeps_of", "sweep_points", "point_params",
     "same_value", "scene_of", "merge_scenes", "canonical_params", "canonical_json", "run_id",
-    "seed_for", "expand_grid", "run_table", "replicate_chunks", "run_params", "SCENE_KEYS",
+    "seed_for", "expand_grid", "run_table", "run_params", "SCENE_KEYS",
     "DERIVED_KEYS", "DEFAULT_SEED_BASE", "SCALES",
 ]
 
@@ -408,12 +408,6 @@ def run_table(config, figures: Iterable[str] | None = None) -> "pandas.DataFrame
                         scene=json.dumps(scene, sort_keys=True), users=" ".join(sorted(a["users"])),
                         seeds=json.dumps([a["seeds"][k] for k in range(n)])))
     return pd.DataFrame(out)
-
-
-def replicate_chunks(n: int, batch: int) -> list[tuple[int, int]]:
-    """Replicates 0..n-1 cut into jobs of at most ``batch`` (``[(start, stop), ...]``)."""
-    batch = max(1, int(batch))
-    return [(a, min(a + batch, n)) for a in range(0, n, batch)]
 
 
 def run_params(row: Mapping) -> dict:
