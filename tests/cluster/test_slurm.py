@@ -60,9 +60,13 @@ def png_pixels(path):
 
 
 def trajectories(wd: Path) -> dict[Path, tuple[int, int]]:
-    """rep*.nc under results/runs: {path: (inode, mtime_ns)}."""
+    """The trajectories rep<k>.nc under results/runs: {path: (inode, mtime_ns)}. Not the
+    temporary files (rep<k>.tmp-<host>-<pid>.nc) a job killed while writing leaves, which
+    nothing reads."""
     out = {}
     for f in sorted((wd / "results" / "runs").glob("*/rep*.nc")):
+        if not re.fullmatch(r"rep\d+\.nc", f.name):
+            continue
         st = f.stat()
         out[f] = (st.st_ino, st.st_mtime_ns)
     return out
