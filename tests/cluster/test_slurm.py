@@ -118,9 +118,10 @@ def test_small_grid_on_slurm_matches_local(slurm, local_grid, tmp_path):
         assert np.array_equal(png_pixels(png), png_pixels(png_local))
 
 
-def job_runs(wd: Path, jobid: str) -> list[Path]:
+def job_runs(wd: Path, jobid: str, batches) -> list[Path]:
     """The trajectories a simulation job writes: its batch, from its SLURM log (the job's
-    command line names the rule simulate_<batch>), looked up in the config's batches."""
+    command line names the rule simulate_<batch>), looked up in ``batches``
+    (config_simulation_batches of the working directory's config)."""
     logs = list((wd / ".snakemake" / "slurm_logs").rglob(f"{jobid}.log"))
     if not logs:
         return []
@@ -129,8 +130,7 @@ def job_runs(wd: Path, jobid: str) -> list[Path]:
     m = re.search(r"simulate_(b[0-9a-f]{10})", cmd)
     if not m:
         return []
-    batch = config_simulation_batches(load_config(wd / "config" / "config.yaml"))[m.group(1)]
-    return [wd / "results" / "runs" / r / f"rep{k}.nc" for r, ks in batch for k in ks]
+    return [wd / "results" / "runs" / r / f"rep{k}.nc" for r, ks in batches[m.group(1)] for k in ks]
 
 
 def wait_for(cond, timeout, what, proc, log):
@@ -152,6 +152,7 @@ def test_cancelled_job_is_completed_by_rerun(slurm, local_grid, tmp_path):
     want = expected_runs(wd)
     # the grid's point summaries (not the figure: one SLURM job less in each invocation)
     targets = summary_targets(wd)
+    sim_batches = config_simulation_batches(load_config(wd / "config" / "config.yaml"))
     log = wd / "snakemake.cancel.out"
     old = {j["i"] for j in squeue("i")}  # finished jobs of the other test stay listed 10 min
 
@@ -167,7 +168,7 @@ def test_cancelled_job_is_completed_by_rerun(slurm, local_grid, tmp_path):
         # (trajectory written) and at least one not
         def running_with_progress():
             for j in sorted((j for j in jobs() if j["T"] == "RUNNING"), key=lambda j: int(j["i"])):
-                runs = job_runs(wd, j["i"])
+                runs = job_runs(wd, j["i"], sim_batches)
                 done = [f for f in runs if f.exists()]
                 if 1 <= len(done) < len(runs):
                     return j["i"], done

@@ -59,8 +59,8 @@ OWN = batches.own_points(GRIDS, REUSED)
 # simulations and point summaries in batches (woundheal.pipeline.batches) of points used by the
 # same figures: at most batch_size runs per simulation job, summary_batch_size points per summary
 SIM_BATCHES = batches.config_simulation_batches(
-    config, GRIDS, REUSED, n_replicates={r: row["n_replicates"] for r, row in RUN.items()})
-SUMMARY_BATCHES = batches.config_batches(config, GRIDS, REUSED)
+    config, GRIDS, own=OWN, n_replicates={r: row["n_replicates"] for r, row in RUN.items()})
+SUMMARY_BATCHES = batches.config_batches(config, GRIDS, own=OWN)
 BATCH_OF = batches.batch_of(SUMMARY_BATCHES)
 
 

@@ -12,15 +12,17 @@ from woundheal.pipeline import cluster
 
 
 for _batch, _members in SIM_BATCHES.items():
+    _points = [dict(params=grid.run_params(RUN[r]), replicates=list(reps),
+                    out=[f"results/runs/{r}/rep{k}.nc" for k in reps]) for r, reps in _members]
+    _cost = [(RUN[r], len(reps)) for r, reps in _members]
 
     rule:
         name:
             f"simulate_{_batch}"
         output:
-            [f"results/runs/{r}/rep{k}.nc" for r, reps in _members for k in reps],
+            [o for p in _points for o in p["out"]],
         params:
-            points=[dict(params=grid.run_params(RUN[r]), replicates=list(reps),
-                         out=[f"results/runs/{r}/rep{k}.nc" for k in reps]) for r, reps in _members],
+            points=_points,
             seed_base=int(SEEDS["base"]),
             common=bool(SEEDS.get("common", True)),
             on_error=config.get("on_simulation_error", "record"),
@@ -30,8 +32,8 @@ for _batch, _members in SIM_BATCHES.items():
             f"results/benchmarks/simulate/{_batch}.tsv"
         threads: 1
         resources:
-            mem_mb=cluster.simulate_batch_mem([(RUN[r], len(reps)) for r, reps in _members]),
-            runtime=cluster.simulate_batch_runtime([(RUN[r], len(reps)) for r, reps in _members]),
+            mem_mb=cluster.simulate_batch_mem(_cost),
+            runtime=cluster.simulate_batch_runtime(_cost),
         script:
             "../scripts/simulate_batch.py"
 

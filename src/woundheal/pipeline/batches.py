@@ -120,34 +120,39 @@ def own_points(grids: Mapping, reused: Mapping[str, Mapping]) -> dict[str, list[
     return own
 
 
-def _grids_and_own(config, grids, reused):
+def _grids_and_own(config, grids, reused, own):
     from .grid import expand_grid, figure_names, reused_sweeps
 
     grids = dict(grids or {})
     for fig in figure_names(config):
         if fig not in grids:
             grids[fig] = expand_grid(config, fig)
-    if reused is None:
-        reused = {fig: reused_sweeps(config, fig, grids) for fig in grids}
+    if own is None:
+        if reused is None:
+            reused = {fig: reused_sweeps(config, fig, grids) for fig in grids}
+        own = own_points(grids, reused)
     every = sorted({rid for g in grids.values() for rid in g["run_id"]})
-    return grids, own_points(grids, reused), every
+    return own, every
 
 
-def config_batches(config, grids: Mapping | None = None, reused: Mapping | None = None) -> dict[str, list[str]]:
+def config_batches(config, grids: Mapping | None = None, reused: Mapping | None = None,
+                   own: Mapping | None = None) -> dict[str, list[str]]:
     """The summary batches of a pipeline config: :func:`summary_batches` of the points each
     figure stacks itself (:func:`own_points`), at most ``summary_batch_size`` points each.
-    ``grids``: ``{figure: expand_grid(config, figure)}`` and ``reused``: ``{figure:
-    reused_sweeps(...)}`` already built (optional)."""
-    _, own, every = _grids_and_own(config, grids, reused)
+    Already built (optional): ``grids`` (``{figure: expand_grid(config, figure)}``), ``reused``
+    (``{figure: reused_sweeps(...)}``) or ``own`` (:func:`own_points` of them)."""
+    own, every = _grids_and_own(config, grids, reused, own)
     return summary_batches(own, config.get("summary_batch_size", DEFAULT_BATCH_POINTS), extra_points=every)
 
 
 def config_simulation_batches(config, grids: Mapping | None = None, reused: Mapping | None = None,
-                              n_replicates: Mapping[str, int] | None = None) -> dict[str, list[tuple[str, list[int]]]]:
+                              own: Mapping | None = None, n_replicates: Mapping[str, int] | None = None
+                              ) -> dict[str, list[tuple[str, list[int]]]]:
     """The simulation batches of a pipeline config: :func:`simulation_batches` over the same
-    figure sets as :func:`config_batches`, at most ``batch_size`` runs each. ``n_replicates``:
-    ``{run id: replicates}`` of the run table (default: built from the config)."""
-    grids, own, every = _grids_and_own(config, grids, reused)
+    figure sets as :func:`config_batches` (same optional arguments), at most ``batch_size`` runs
+    each. ``n_replicates``: ``{run id: replicates}`` of the run table (default: built from the
+    config)."""
+    own, every = _grids_and_own(config, grids, reused, own)
     if n_replicates is None:
         from .grid import run_table
 

@@ -128,8 +128,8 @@ def summarize_mem_mb(run: Mapping, attempt: int = 1) -> int:
 
 
 def summarize_runtime_min(run: Mapping, attempt: int = 1) -> int:
-    s = STARTUP_S + int(run["n_replicates"]) * SUMMARY_S_PER_REP * _p(run).N / 150.0
-    return max(2, int(math.ceil(SAFETY * s * attempt / 60.0)))
+    """Time limit of one point's summary, in minutes."""
+    return summarize_batch_runtime_min([run], attempt)
 
 
 def summarize_batch_mem_mb(runs_of_batch, attempt: int = 1) -> int:

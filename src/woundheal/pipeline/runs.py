@@ -52,13 +52,8 @@ def run_point(params_dict: Mapping, replicates: Iterable[int], out_paths: Iterab
     replicate k of every point that shares the tissue parameters starts from the same tissue, so
     it is built once); None builds every tissue. ``compression``: what the trajectory files
     compress (:data:`woundheal.model.trajectory.COMPRESSION`)."""
-    if on_error not in ("record", "stop"):
-        raise ValueError(f"on_error must be 'record' or 'stop', got {on_error!r}")
-    replicates, out_paths = list(replicates), [Path(p) for p in out_paths]
-    if len(replicates) != len(out_paths):
-        raise ValueError(f"{len(replicates)} replicates but {len(out_paths)} output paths")
-    seeds = list(seeds) if seeds is not None else [seed_for(params_dict, r, seed_base, common)
-                                                  for r in replicates]
+    _check_on_error(on_error)
+    replicates, out_paths, seeds = _plan(params_dict, replicates, out_paths, seeds, seed_base, common)
     with job_log(log_path):
         _run_point(params_dict, replicates, out_paths, seeds, on_error, tissue_cache, compression)
     return out_paths
@@ -73,15 +68,10 @@ def run_batch(points: Iterable[Mapping], log_path=None, seed_base: int = DEFAULT
     ``points``: mappings with ``params`` (Params overrides), ``replicates`` (indices) and
     ``out`` (one trajectory path per replicate), as for :func:`run_point`, whose other arguments
     apply to every point. Returns every path written, in order."""
-    if on_error not in ("record", "stop"):
-        raise ValueError(f"on_error must be 'record' or 'stop', got {on_error!r}")
+    _check_on_error(on_error)
     # every point checked before any runs, so a bad entry costs no simulation
-    jobs = []
-    for p in points:
-        reps, outs = list(p["replicates"]), [Path(o) for o in p["out"]]
-        if len(reps) != len(outs):
-            raise ValueError(f"{len(reps)} replicates but {len(outs)} output paths")
-        jobs.append((p["params"], reps, outs, [seed_for(p["params"], r, seed_base, common) for r in reps]))
+    jobs = [(p["params"], *_plan(p["params"], p["replicates"], p["out"], None, seed_base, common))
+            for p in points]
     written: list[Path] = []
     with job_log(log_path):
         log.info("batch of %d point(s), %d run(s)", len(jobs), sum(len(j[1]) for j in jobs))
@@ -92,6 +82,22 @@ def run_batch(points: Iterable[Mapping], log_path=None, seed_base: int = DEFAULT
         log.info("%d run(s) of %d point(s) simulated in %.1f s", len(written), len(jobs),
                  time.perf_counter() - t0)
     return written
+
+
+def _check_on_error(on_error: str) -> None:
+    if on_error not in ("record", "stop"):
+        raise ValueError(f"on_error must be 'record' or 'stop', got {on_error!r}")
+
+
+def _plan(params_dict, replicates, out_paths, seeds, seed_base, common):
+    """(replicates, output paths, seeds) of one point, checked: one path per replicate; seeds
+    default to :func:`seed_for` of each replicate."""
+    replicates, out_paths = list(replicates), [Path(p) for p in out_paths]
+    if len(replicates) != len(out_paths):
+        raise ValueError(f"{len(replicates)} replicates but {len(out_paths)} output paths")
+    seeds = list(seeds) if seeds is not None else [seed_for(params_dict, r, seed_base, common)
+                                                  for r in replicates]
+    return replicates, out_paths, seeds
 
 
 def _run_point(params_dict, replicates, out_paths, seeds, on_error, tissue_cache, compression):
