@@ -116,6 +116,33 @@ def _open_areas(areas, cell_n):
     return (np.nan if has_nan else amin), imin
 
 
+@njit(cache=True)
+def _step_forces(cells, cell_n, vc, vcn, x, y, K, A0, Gamma, gamma, edge_flag, v_flag, mode,
+                 gamma_ps, anchored, active, theta, bound, seg_cell, seg_start, seg_len, mu_v0,
+                 f_p, wound_self_propulsion, n_vert, springs, rx, ry, nx, ny, k_s, a, fnx, fny,
+                 gE, gL, gR, fx, fy):
+    """The force evaluation of :meth:`Simulation.forces` in one call (each term in its own
+    module; this only chains them, so a step pays one dispatch instead of six): zeroes and fills
+    ``fx, fy`` (nN on vertices) with cell mechanics (Eq. 1), purse-string and, with ``active``,
+    the active forces (Eq. 2, 3); with ``springs`` writes the lattice spring forces on the nodes
+    to ``fnx, fny``. Returns (areas um^2, smallest open area, its cell): :func:`_open_areas`."""
+    fx[:] = 0.0
+    fy[:] = 0.0
+    areas, cx, cy = cell_forces_centroids(cells, cell_n, x, y, K, A0, Gamma, gamma, fx, fy)
+    a_min, i_min = _open_areas(areas, cell_n)
+    if a_min <= 0.0:  # the caller raises; the remaining terms would be meaningless
+        return areas, a_min, i_min
+    pu, pv, nps = purse_string_edges(cells, cell_n, edge_flag, mode)
+    if nps:
+        purse_string_forces(pu, pv, nps, x, y, gamma_ps, fx, fy, anchored)
+    if active:
+        active_forces(cells, cell_n, vc, vcn, v_flag, mode, theta, bound, seg_cell, seg_start,
+                      seg_len, cx, cy, x, y, mu_v0, f_p, wound_self_propulsion, fx, fy, n_vert)
+    if springs:
+        lattice_spring_forces_rows(rx, ry, nx, ny, k_s, a, fnx, fny, gE, gL, gR)
+    return areas, a_min, i_min
+
+
 def setup_substrate(st: SimState, p: Params, ip: dict) -> None:
     """The spring lattice under the tissue: bounding box plus ``substrate_margin`` (A07). A
     margin below ``MARGIN_A07`` crops the A07 lattice (the same nodes, so the lattice's
@@ -169,6 +196,7 @@ class Simulation:
         self.substrate_moves = p.substrate == "elastic"
         self.ws = NodeWorkspace(st.rx.shape[0])  # node-sized scratch of the step, allocated once
         self.rows = RowWorkspace(st.lattice.nx)
+        self._vf = (np.zeros(0), np.zeros(0))  # vertex forces of forces(), reused while the capacity holds
         # the springs of the lattice's own layout: forces by rows (lattice_spring_forces_rows)
         la, lb = lattice_springs(st.lattice)
         self.lattice_layout = bool(np.array_equal(la, st.spring_a) and np.array_equal(lb, st.spring_b))
@@ -356,16 +384,26 @@ class Simulation:
 
     def forces(self, bs, seg, active=True):
         """Non-bond forces on vertices (cells, purse-string, and with ``active`` protrusion and
-        self-propulsion) and spring forces on nodes (nN)."""
+        self-propulsion) and spring forces on nodes (nN). The returned arrays are the step's
+        workspace, overwritten by the next call."""
         st, p, ip = self.st, self.p, self.ip
         cap = st.capacity
-        fx = np.zeros(cap)
-        fy = np.zeros(cap)
-        # the centroids (for the crawling bisectors) come from the same loop sums
-        areas, cx, cy = cell_forces_centroids(st.cells, st.cell_n, st.x, st.y, ip["K"], ip["A0"],
-                                              ip["Gamma"], ip["gamma"], fx, fy)
-        a_min, i = _open_areas(areas, st.cell_n)  # extruded cells have no loop: area inf
-        self._last_areas = areas
+        if self._vf[0].shape[0] != cap:  # the vertex arrays grew
+            self._vf = (np.zeros(cap), np.zeros(cap))
+        fx, fy = self._vf
+        fnx, fny = self.ws.fnx, self.ws.fny
+        edge_flag, v_flag = bs[0], bs[1]
+        seg_cell, seg_start, seg_len, _ = seg
+        lat = st.lattice
+        rw = self.rows
+        rows = self.substrate_moves and self.lattice_layout
+        areas, a_min, i = _step_forces(
+            st.cells, st.cell_n, st.vc, st.vcn, st.x, st.y, ip["K"], ip["A0"], ip["Gamma"],
+            ip["gamma"], edge_flag, v_flag, st.mode, ip["gamma_ps"], p.cable_ends == "anchored",
+            active, st.theta, st.bound, seg_cell, seg_start, seg_len, ip["mu"] * ip["v0"],
+            ip["f_p"], p.wound_self_propulsion, st.n_vert, rows, st.rx, st.ry, lat.nx, lat.ny,
+            ip["k_s"], ip["a"], fnx, fny, rw.gE, rw.gL, rw.gR, fx, fy)
+        self._last_areas = areas  # extruded cells have no loop: area inf
         if a_min <= 0.0:
             raise self._error(f"cell {i} inverted (area {areas[i]:.3g} um^2)",
                               "Cells collapse when forces outrun the time step: reduce dt, or "
@@ -373,23 +411,7 @@ class Simulation:
                               "or absorbed by a neighbour; this one went from above the threshold "
                               "to zero in one step, no neighbour could absorb it, or "
                               "extrude_area = 0.)")
-        edge_flag, v_flag = bs[0], bs[1]
-        pu, pv, nps = purse_string_edges(st.cells, st.cell_n, edge_flag, st.mode)
-        if nps:
-            purse_string_forces(pu, pv, nps, st.x, st.y, ip["gamma_ps"], fx, fy,
-                                p.cable_ends == "anchored")
-        seg_cell, seg_start, seg_len, _ = seg
-        if active:
-            active_forces(st.cells, st.cell_n, st.vc, st.vcn, v_flag, st.mode, st.theta, st.bound,
-                          seg_cell, seg_start, seg_len, cx, cy, st.x, st.y, ip["mu"] * ip["v0"],
-                          ip["f_p"], p.wound_self_propulsion, fx, fy, st.n_vert)
-        fnx, fny = self.ws.fnx, self.ws.fny  # reused (the same values as new zeroed arrays)
-        if self.substrate_moves and self.lattice_layout:
-            lat = st.lattice
-            rw = self.rows
-            lattice_spring_forces_rows(st.rx, st.ry, lat.nx, lat.ny, ip["k_s"], ip["a"], fnx, fny,
-                                       rw.gE, rw.gL, rw.gR)
-        else:
+        if not rows:
             fnx.fill(0.0)
             fny.fill(0.0)
             if self.substrate_moves:

@@ -23,6 +23,7 @@ from .energy import cell_energy, cell_forces
 from .geometry import cell_geometry
 from .mesh import MeshError, check_mesh  # noqa: F401  (re-exported for callers)
 from .motility import BULK
+from .reduce import PW_BLOCK, np_block_sum as _np_sum
 from .state import SimState
 from . import topology
 
@@ -128,39 +129,6 @@ def _regions(vor, n_cells):
     starts = np.cumsum([0] + [len(r) for r in regs]).astype(np.int64)
     flat = np.fromiter((v for r in regs for v in r), np.int64, count=int(starts[-1]))
     return flat, starts
-
-
-PW_BLOCK = 128  # numpy's pairwise-sum block: _np_sum reproduces sums of up to this many terms
-
-
-@njit(cache=True)
-def _np_sum(a, lo, n):
-    """numpy's sum of a[lo:lo + n], n <= PW_BLOCK, bit for bit: 0 + its pairwise summation
-    (8 accumulators; numpy/_core/src/umath/loops_utils.h.src). Not recursive: longer loops are
-    left to numpy by the callers (a cached recursive numba function crashes when loaded)."""
-    if n < 8:
-        res = 0.0
-        for i in range(n):
-            res += a[lo + i]
-        return res
-    r0, r1, r2, r3 = a[lo], a[lo + 1], a[lo + 2], a[lo + 3]
-    r4, r5, r6, r7 = a[lo + 4], a[lo + 5], a[lo + 6], a[lo + 7]
-    i = 8
-    while i < n - (n % 8):
-        r0 += a[lo + i]
-        r1 += a[lo + i + 1]
-        r2 += a[lo + i + 2]
-        r3 += a[lo + i + 3]
-        r4 += a[lo + i + 4]
-        r5 += a[lo + i + 5]
-        r6 += a[lo + i + 6]
-        r7 += a[lo + i + 7]
-        i += 8
-    res = ((r0 + r1) + (r2 + r3)) + ((r4 + r5) + (r6 + r7))
-    while i < n:
-        res += a[lo + i]
-        i += 1
-    return res
 
 
 @njit(cache=True)

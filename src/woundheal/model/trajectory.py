@@ -11,12 +11,14 @@ import math
 from pathlib import Path
 
 import numpy as np
+from numba import njit
 
 from .adhesion import bond_energy
 from ..io.atomic import atomic_write
 from .energy import purse_string_energy, tissue_energy
 from .geometry import cell_geometry
 from .motility import PS, purse_string_edges
+from .reduce import np_sum
 from .substrate import lattice_spring_energy, spring_energy
 
 __all__ = ["Recorder", "write", "read"]
@@ -30,6 +32,103 @@ def _strain_energy_fn():
     except ImportError:  # pragma: no cover - traction module not built yet
         return None
     return strain_energy
+
+
+@njit(cache=True)
+def _frame_scalars(loop_v, loop_id, loop_kind, x, y, wlen, mode, cell_n, bound, alive, n, A, P):
+    """A frame's scalar series in one pass, bit for bit the numpy expressions they replace (sums
+    by :func:`woundheal.model.reduce.np_sum`): the wound loops' total area (um^2; minus half
+    the shoelace sum, loops in index order), perimeter (um) and area centroid (um; NaN for
+    zero area), their count, the purse-string share of the wound length, the wound and
+    purse-string cell counts, the bound fraction of the live vertices, and the mean and SD of
+    the shape index P / sqrt(A) over cells with a loop. Also the wound loops' vertices and
+    their new loop numbers (0, 1, ...), for the geometry output."""
+    ne = loop_v.shape[0]
+    wv = np.empty(ne, np.int64)
+    wid = np.empty(ne, np.int64)
+    buf = np.empty(max(ne, cell_n.shape[0]))
+    buf2 = np.empty(ne)
+    buf3 = np.empty(ne)
+    area = 0.0
+    per = 0.0
+    cxw = 0.0
+    cyw = 0.0
+    a_sum = 0.0
+    nw = 0
+    n_loops = 0
+    for L in range(loop_kind.shape[0]):
+        if loop_kind[L] != 1:
+            continue
+        m0 = nw
+        for q in range(ne):
+            if loop_id[q] == L:
+                wv[nw] = loop_v[q]
+                wid[nw] = n_loops
+                nw += 1
+        m = nw - m0
+        for k in range(m):
+            u = wv[m0 + k]
+            v = wv[m0 + (k + 1) % m]
+            buf[k] = math.hypot(x[v] - x[u], y[v] - y[u])
+            buf2[k] = x[u] * y[v] - x[v] * y[u]
+        per += np_sum(buf, 0, m)
+        a2 = np_sum(buf2, 0, m)
+        area -= 0.5 * a2
+        if a2 != 0:
+            for k in range(m):
+                u = wv[m0 + k]
+                v = wv[m0 + (k + 1) % m]
+                buf[k] = (x[u] + x[v]) * buf2[k]
+                buf3[k] = (y[u] + y[v]) * buf2[k]
+            cxw += np_sum(buf, 0, m) / 3.0
+            cyw += np_sum(buf3, 0, m) / 3.0
+            a_sum += a2
+        n_loops += 1
+    if a_sum != 0:
+        cxw /= a_sum
+        cyw /= a_sum
+    else:
+        cxw = np.nan
+        cyw = np.nan
+    nc = cell_n.shape[0]
+    tot_w = np_sum(wlen, 0, nc)
+    k = 0
+    n_wc = 0
+    n_psc = 0
+    for i in range(nc):
+        if mode[i] == PS:
+            buf[k] = wlen[i]
+            k += 1
+        if wlen[i] > 0:
+            n_wc += 1
+            if mode[i] == PS:
+                n_psc += 1
+    ps_frac = np_sum(buf, 0, k) / tot_w if tot_w > 0 else 0.0
+    n_alive = 0
+    n_bound = 0
+    for v in range(n):
+        if alive[v]:
+            n_alive += 1
+            n_bound += bound[v]
+    bound_frac = n_bound / n_alive if n_alive > 0 else 0.0
+    m = 0
+    for i in range(nc):
+        if cell_n[i] > 0:
+            a = A[i]
+            if not (a >= 1e-12 or a != a):  # np.maximum(A, 1e-12): NaN stays NaN
+                a = 1e-12
+            buf[m] = P[i] / math.sqrt(a)
+            m += 1
+    q_mean = np.nan
+    q_sd = np.nan
+    if m > 0:
+        q_mean = np_sum(buf, 0, m) / m
+        for i in range(m):
+            d = buf[i] - q_mean
+            buf[i] = d * d
+        q_sd = math.sqrt(np_sum(buf, 0, m) / m)
+    return (area, per, cxw, cyw, n_loops, ps_frac, n_wc, n_psc, bound_frac, q_mean, q_sd,
+            wv[:nw], wid[:nw])
 
 
 class Recorder:
@@ -56,53 +155,26 @@ class Recorder:
         n = st.n_vert
         alive = st.alive[:n]
         edge_flag, v_flag, loop_v, loop_id, loop_kind, loop_area = bs[:6]
-        wound_loops = np.flatnonzero(loop_kind == 1)
-        area = 0.0  # from the positions after the move (the loops' structure is this step's)
-        per = 0.0
-        cxw = cyw = 0.0
-        a_sum = 0.0
-        wl_v, wl_id = [], []
-        for new_id, L in enumerate(wound_loops):
-            vv = loop_v[loop_id == L]
-            px, py = st.x[vv], st.y[vv]
-            # each vertex's successor along the loop, gathered once (the same values as
-            # np.roll(px, -1) at a fraction of its per-call cost)
-            vn = np.concatenate((vv[1:], vv[:1]))
-            qx, qy = st.x[vn], st.y[vn]
-            per += float(np.sum(np.hypot(qx - px, qy - py)))
-            cr = px * qy - qx * py
-            a2 = cr.sum()
-            area -= 0.5 * float(a2)
-            if a2 != 0:
-                cxw += float(((px + qx) * cr).sum() / 3.0)
-                cyw += float(((py + qy) * cr).sum() / 3.0)
-                a_sum += a2
-            wl_v.append(vv)
-            wl_id.append(np.full(vv.size, new_id))
-        if a_sum != 0:
-            cxw /= a_sum
-            cyw /= a_sum
-        else:
-            cxw = cyw = math.nan
         if sim.seg is not None:
             wlen = sim.seg[3]
         else:
             from .motility import wound_segments
 
             wlen = wound_segments(st.cells, st.cell_n, edge_flag, st.x, st.y)[3]
-        on_w = wlen > 0
-        ps = st.mode == PS
-        tot_w = float(wlen.sum())
+        A, P, _, _ = cell_geometry(st.cells, st.cell_n, st.x, st.y)
+        (area, per, cxw, cyw, n_loops, ps_frac, n_wc, n_psc, bound_frac, q_mean, q_sd, wv,
+         wid) = _frame_scalars(loop_v, loop_id, loop_kind, st.x, st.y, wlen, st.mode, st.cell_n,
+                               st.bound, st.alive, n, A, P)
         s["time"].append(st.t * 60.0)
         s["step"].append(st.step)
         s["wound_area"].append(area)
         s["wound_perimeter"].append(per)
         s["wound_centroid_x"].append(cxw)
         s["wound_centroid_y"].append(cyw)
-        s["n_wound_loops"].append(int(wound_loops.size))
-        s["purse_string_fraction"].append(float(wlen[ps].sum()) / tot_w if tot_w > 0 else 0.0)
-        s["n_wound_cells"].append(int(on_w.sum()))
-        s["n_purse_string_cells"].append(int((ps & on_w).sum()))
+        s["n_wound_loops"].append(n_loops)
+        s["purse_string_fraction"].append(ps_frac)
+        s["n_wound_cells"].append(n_wc)
+        s["n_purse_string_cells"].append(n_psc)
         s["tissue_energy"].append(tissue_energy(st.cells, st.cell_n, st.x, st.y, ip["K"], ip["A0"],
                                                 ip["Gamma"], ip["P0"]))
         pu, pv, nps = purse_string_edges(st.cells, st.cell_n, edge_flag, st.mode)
@@ -124,11 +196,9 @@ class Recorder:
             se = 0.0
         s["substrate_strain_energy"].append(se)
         s["t1_count"].append(st.t1_total)
-        s["bound_fraction"].append(float(st.bound[:n][alive].mean()) if alive.any() else 0.0)
-        A, P, _, _ = cell_geometry(st.cells, st.cell_n, st.x, st.y)
-        q = (P / np.sqrt(np.maximum(A, 1e-12)))[st.cell_n > 0]  # without extruded cells
-        s["mean_shape_index"].append(float(q.mean()))
-        s["sd_shape_index"].append(float(q.std()))
+        s["bound_fraction"].append(bound_frac)
+        s["mean_shape_index"].append(q_mean)  # without extruded cells
+        s["sd_shape_index"].append(q_sd)
         s["max_step_displacement"].append(float(sim.max_disp))
         s["n_folded_cells"].append(sim.n_folded_cells())
         if p.output_geometry:
@@ -137,7 +207,6 @@ class Recorder:
             remap[live] = np.arange(live.size)
             cells = st.cells[:, :int(st.cell_n.max())]
             cl = np.where(cells >= 0, remap[np.maximum(cells, 0)], -1)
-            wv = np.concatenate(wl_v) if wl_v else np.zeros(0, np.int64)
             self.geom.append(dict(
                 vid=st.vid[live].copy(), x=st.x[live].copy(), y=st.y[live].copy(),
                 bound=st.bound[live].copy(), node=st.node[live].copy(),
@@ -145,7 +214,7 @@ class Recorder:
                 bfy=np.where(st.bound[live] == 1, st.bond_fy[live], 0.0),
                 cells=cl.astype(np.int32), mode=st.mode.copy(), theta=st.theta.copy(),
                 wv=remap[wv].astype(np.int32),
-                wid=(np.concatenate(wl_id) if wl_id else np.zeros(0, np.int64)).astype(np.int32)))
+                wid=wid.astype(np.int32)))
         if p.output_substrate and self.n_frames % p.substrate_every == 0:
             self.sub_t.append(st.t * 60.0)
             self.sub_u.append(((st.rx - st.r0x).astype(np.float32), (st.ry - st.r0y).astype(np.float32)))
