@@ -143,6 +143,49 @@ def _step_forces(cells, cell_n, vc, vcn, x, y, K, A0, Gamma, gamma, edge_flag, v
     return areas, a_min, i_min
 
 
+@njit(cache=True)
+def _modes_and_move(cells, cell_n, vc, vcn, edge_flag, v_flag, x, y, mode, theta, dyn_seed, step,
+                    cell_ids, stochastic, p_switch, kappa_star, K, A0, Gamma, gamma, gamma_ps,
+                    anchored, bound, mu_v0, f_p, wound_self_propulsion, n_vert, alive, node, l0,
+                    springs, rx, ry, nx, ny, k_s, a, fnx, fny, gE, gL, gR, fx, fy, node_fixed, mu,
+                    mu_s, substrate_moves, dt, bond_fx, bond_fy, slot, mark, polarity_coef,
+                    max_disp):
+    """Steps 4-6 of the Methods order in one call, for the usual scheme (rigid bonds, one
+    relaxation pass, nothing pinned): mode update, forces (:func:`_step_forces`), the rigid-bond
+    move, and with ``polarity_coef`` = sqrt(2 D_r dt) > 0 the bulk polarities' diffusion, each
+    by its own module's kernel in the order :meth:`Simulation.step` takes them, so the same
+    bits. Stops before the move when a cell inverted (``a_min <= 0``) and before the polarities
+    when the move failed the caller's checks (``dmax`` not finite or above ``max_disp`` um), so
+    the caller raises on the same state as the step-by-step path. Returns (the wound segments
+    and per-cell wound length, the cell areas um^2, the smallest open area and its cell, the
+    largest vertex displacement um)."""
+    seg_cell, seg_start, seg_len, wlen = wound_segments(cells, cell_n, edge_flag, x, y)
+    on_wound = wlen > 0
+    u_mode = uniforms(dyn_seed, STREAM_SWITCH, step, cell_ids)
+    if stochastic:
+        update_modes_stochastic(mode, on_wound, p_switch, u_mode)
+    else:
+        kap = segment_curvatures(cells, cell_n, seg_cell, seg_start, seg_len, x, y)
+        update_modes_curvature(mode, on_wound, seg_cell, kap, seg_len.astype(np.float64), kappa_star)
+    areas, a_min, i_min = _step_forces(
+        cells, cell_n, vc, vcn, x, y, K, A0, Gamma, gamma, edge_flag, v_flag, mode, gamma_ps,
+        anchored, True, theta, bound, seg_cell, seg_start, seg_len, mu_v0, f_p,
+        wound_self_propulsion, n_vert, springs, rx, ry, nx, ny, k_s, a, fnx, fny, gE, gL, gR, fx, fy)
+    if a_min <= 0.0:
+        return seg_cell, seg_start, seg_len, wlen, areas, a_min, i_min, 0.0
+    if not springs:
+        fnx[:] = 0.0
+        fny[:] = 0.0
+    dmax = max(0.0, rigid_bond_step_ws(n_vert, alive, bound, node, l0, x, y, rx, ry, fx, fy, fnx,
+                                       fny, node_fixed, mu, mu_s, substrate_moves, dt, bond_fx,
+                                       bond_fy, slot, mark))
+    if polarity_coef > 0 and math.isfinite(dmax) and not dmax > max_disp:
+        nrm = normals(dyn_seed, STREAM_POLARITY, step, theta.shape[0])
+        for k in range(theta.shape[0]):
+            theta[k] += polarity_coef * nrm[k]
+    return seg_cell, seg_start, seg_len, wlen, areas, a_min, i_min, dmax
+
+
 def setup_substrate(st: SimState, p: Params, ip: dict) -> None:
     """The spring lattice under the tissue: bounding box plus ``substrate_margin`` (A07). A
     margin below ``MARGIN_A07`` crops the A07 lattice (the same nodes, so the lattice's
@@ -200,6 +243,13 @@ class Simulation:
         # the springs of the lattice's own layout: forces by rows (lattice_spring_forces_rows)
         la, lb = lattice_springs(st.lattice)
         self.lattice_layout = bool(np.array_equal(la, st.spring_a) and np.array_equal(lb, st.spring_b))
+        # steps 4-6 in one kernel call for the usual scheme; the other schemes, and a subclass
+        # with its own forces() (the C03 calibration cell), step by step
+        self._fused_move = (p.integrator == "rigid_bonds" and p.relax_substeps == 1
+                            and p.substrate != "quasistatic" and not p.pin_outer
+                            and (self.lattice_layout or not self.substrate_moves)
+                            and type(self).forces is Simulation.forces)
+        self._polarity_coef = math.sqrt(2.0 * ip["D_r"] * ip["dt"]) if ip["D_r"] > 0 else 0.0
         self.quasistatic = None
         if p.substrate == "quasistatic":
             if p.integrator != "rigid_bonds":
@@ -314,6 +364,11 @@ class Simulation:
                 bs = topology.boundary(st)
         self.bs = bs
         edge_flag, v_flag = bs[0], bs[1]
+        if self._fused_move:
+            self._modes_and_move(bs)
+            st.t += ip["dt"]
+            st.step += 1
+            return
         # 4. modes
         seg_cell, seg_start, seg_len, wlen = wound_segments(st.cells, st.cell_n, edge_flag, st.x, st.y)
         on_wound = wlen > 0
@@ -356,6 +411,17 @@ class Simulation:
         if p.pin_outer:
             st.x[outer] = keep_x
             st.y[outer] = keep_y
+        self._check_move(dmax)
+        # 6. polarity diffusion
+        if ip["D_r"] > 0:
+            st.theta += math.sqrt(2.0 * ip["D_r"] * ip["dt"]) * normals(self.dyn_seed, STREAM_POLARITY,
+                                                                         st.step, st.n_cells)
+        st.t += ip["dt"]
+        st.step += 1
+
+    def _check_move(self, dmax) -> None:
+        """Stop the run, naming the step and the cure, when the move went non-finite or too far."""
+        p, ip = self.p, self.ip
         self.max_disp = dmax
         if not math.isfinite(dmax):
             raise self._error("a vertex position became NaN or infinite",
@@ -367,12 +433,31 @@ class Simulation:
                 f"dt = {p.dt} s is too large for these forces; try dt <= "
                 f"{0.5 * p.dt * ip['max_step_displacement'] / dmax:.3g} s (half the step at which "
                 f"this displacement would just reach the limit: forces grow as the mesh deforms).")
-        # 6. polarity diffusion
-        if ip["D_r"] > 0:
-            st.theta += math.sqrt(2.0 * ip["D_r"] * ip["dt"]) * normals(self.dyn_seed, STREAM_POLARITY,
-                                                                         st.step, st.n_cells)
-        st.t += ip["dt"]
-        st.step += 1
+
+    def _modes_and_move(self, bs) -> None:
+        """Steps 4-6 by :func:`_modes_and_move` (one kernel call): the same state as the
+        step-by-step path, and the same errors."""
+        st, p, ip = self.st, self.p, self.ip
+        cap = st.capacity
+        if self._vf[0].shape[0] != cap:  # the vertex arrays grew
+            self._vf = (np.zeros(cap), np.zeros(cap))
+        fx, fy = self._vf
+        w, rw, lat = self.ws, self.rows, st.lattice
+        seg_cell, seg_start, seg_len, wlen, areas, a_min, i, dmax = _modes_and_move(
+            st.cells, st.cell_n, st.vc, st.vcn, bs[0], bs[1], st.x, st.y, st.mode, st.theta,
+            self.dyn_seed, st.step, self._cell_ids, p.switching == "stochastic", self.p_switch,
+            ip["kappa_star"], ip["K"], ip["A0"], ip["Gamma"], ip["gamma"], ip["gamma_ps"],
+            p.cable_ends == "anchored", st.bound, ip["mu"] * ip["v0"], ip["f_p"],
+            p.wound_self_propulsion, st.n_vert, st.alive, st.node, st.l0, self.substrate_moves,
+            st.rx, st.ry, lat.nx, lat.ny, ip["k_s"], ip["a"], w.fnx, w.fny, rw.gE, rw.gL, rw.gR,
+            fx, fy, st.node_fixed, ip["mu"], ip["mu_s"], self.substrate_moves, ip["dt"],
+            st.bond_fx, st.bond_fy, w.slot, w.mark, self._polarity_coef,
+            ip["max_step_displacement"])
+        self.seg = (seg_cell, seg_start, seg_len, wlen)
+        self._last_areas = areas
+        if a_min <= 0.0:
+            self._inverted(areas, i)
+        self._check_move(dmax)
 
     def n_folded_cells(self) -> int:
         """Cells whose polygon crosses itself (positive area). The dynamics can fold a cell
@@ -405,18 +490,21 @@ class Simulation:
             ip["k_s"], ip["a"], fnx, fny, rw.gE, rw.gL, rw.gR, fx, fy)
         self._last_areas = areas  # extruded cells have no loop: area inf
         if a_min <= 0.0:
-            raise self._error(f"cell {i} inverted (area {areas[i]:.3g} um^2)",
-                              "Cells collapse when forces outrun the time step: reduce dt, or "
-                              "check gamma_ps, f_p and K. (Cells below extrude_area A0 are extruded "
-                              "or absorbed by a neighbour; this one went from above the threshold "
-                              "to zero in one step, no neighbour could absorb it, or "
-                              "extrude_area = 0.)")
+            self._inverted(areas, i)
         if not rows:
             fnx.fill(0.0)
             fny.fill(0.0)
             if self.substrate_moves:
                 spring_forces(st.rx, st.ry, st.spring_a, st.spring_b, ip["k_s"], ip["a"], fnx, fny)
         return fx, fy, fnx, fny
+
+    def _inverted(self, areas, i):
+        raise self._error(f"cell {i} inverted (area {areas[i]:.3g} um^2)",
+                          "Cells collapse when forces outrun the time step: reduce dt, or "
+                          "check gamma_ps, f_p and K. (Cells below extrude_area A0 are extruded "
+                          "or absorbed by a neighbour; this one went from above the threshold "
+                          "to zero in one step, no neighbour could absorb it, or "
+                          "extrude_area = 0.)")
 
     def _explicit_substeps(self, bs) -> float:
         st, ip = self.st, self.ip
