@@ -66,6 +66,33 @@ def test_trajectory_bit_identical(case):
         f"trajectory of case {case} ({CASES[case]}) changed: a change meant to be exact is not")
 
 
+@pytest.mark.parametrize("kw", [
+    dict(t_max=30.0, output_geometry=True, output_substrate=True),
+    dict(switching="curvature", t_max=30.0),
+    dict(substrate="rigid", k_p=1000.0, t_max=15.0),
+    dict(N=60, R=10.0, D_r=0.0, t_max=30.0),
+], ids=["default", "curvature", "rigid_kp1000", "small_no_diffusion"])
+def test_fused_modes_and_move_equal_the_step_by_step_path(kw):
+    """Steps 4-6 in one kernel call (Simulation._modes_and_move) against the same steps call by
+    call (the path of the other schemes), state compared after every step."""
+    from woundheal.model.simulation import Simulation
+
+    a = Simulation(Params(**kw), 2)
+    b = Simulation(Params(**kw), 2)
+    assert a._fused_move
+    b._fused_move = False
+    for k in range(int(round(kw["t_max"] * 60 / 3.6))):
+        a.step()
+        b.step()
+        n = a.st.n_vert
+        assert n == b.st.n_vert
+        for name in ("x", "y", "bond_fx", "bond_fy", "bound", "node"):
+            assert np.array_equal(getattr(a.st, name)[:n], getattr(b.st, name)[:n]), (k, name)
+        for name in ("rx", "ry", "mode", "theta"):
+            assert np.array_equal(getattr(a.st, name), getattr(b.st, name)), (k, name)
+        assert a.max_disp == b.max_disp
+
+
 def _fire_move_numpy(vx, vy, fx, fy, x, y, n, mix, reset, one_minus_alpha, alpha_vn, fn, dt,
                      max_move):
     # the expressions tissue.fire_minimize used before its kernel
