@@ -47,6 +47,11 @@ def test_paper_dag_dry_run(tmp_path, config):
     assert stats["summarize_copying_figure"] == 2
     assert stats["summarize_figure"] + stats["summarize_copying_figure"] == len(figure_names(config))
     assert "all" in stats and "run_index" in stats
+    # simulations run before the jobs that wait on them (priority 1, every simulation job only)
+    blocks = re.split(r"^(?=(?:local)?rule \S+:$)", r.stdout, flags=re.M)[1:]
+    prio = [b for b in blocks if re.search(r"priority: 1\b", b)]
+    assert len(prio) == len(jobs)
+    assert all(re.search(r"rule simulate_" + BATCH_PATTERN, b) for b in prio)
 
 
 def test_report_figures_key_is_accepted(tmp_path):

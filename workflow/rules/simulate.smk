@@ -31,6 +31,9 @@ for _batch, _members in SIM_BATCHES.items():
         benchmark:
             f"results/benchmarks/simulate/{_batch}.tsv"
         threads: 1
+        # simulations first: the summaries, figures and report that wait behind them then fill
+        # both cores at the end, instead of the last simulation's chain running on one
+        priority: 1
         resources:
             mem_mb=cluster.simulate_batch_mem(_cost),
             runtime=cluster.simulate_batch_runtime(_cost),
