@@ -117,6 +117,18 @@ def _open_areas(areas, cell_n):
 
 
 @njit(cache=True)
+def _adhesion_step(dyn_seed, step, alive, vid, n, x, y, rx, ry, bound, node, l0, bond_fx, bond_fy,
+                   p_off, p_on, catch, catch_printed, k0, k1, f0, f1, dt, linear, bind_snap, v_flag,
+                   x_min, y_min, a, nx, ny):
+    """Step 1: this step's unbinding and binding draws (keyed on the persistent vertex ids) and
+    :func:`woundheal.model.adhesion.update_adhesions` with them, in one call."""
+    u_off, u_on = adhesion_uniforms(dyn_seed, STREAM_UNBIND, STREAM_BIND, step, alive, vid, n)
+    update_adhesions(alive, n, x, y, rx, ry, bound, node, l0, bond_fx, bond_fy, u_off, u_on,
+                     p_off, p_on, catch, catch_printed, k0, k1, f0, f1, dt, linear, bind_snap,
+                     v_flag, x_min, y_min, a, nx, ny)
+
+
+@njit(cache=True)
 def _step_forces(cells, cell_n, vc, vcn, x, y, K, A0, Gamma, gamma, edge_flag, v_flag, mode,
                  gamma_ps, anchored, active, theta, bound, seg_cell, seg_start, seg_len, mu_v0,
                  f_p, wound_self_propulsion, n_vert, springs, rx, ry, nx, ny, k_s, a, fnx, fny,
@@ -323,15 +335,13 @@ class Simulation:
         st, p, ip, rng = self.st, self.p, self.ip, self.rng
         n = st.n_vert
         # 1. adhesions (draws keyed on persistent vertex ids: see woundheal.model.rng)
-        u_off, u_on = adhesion_uniforms(self.dyn_seed, STREAM_UNBIND, STREAM_BIND, st.step,
-                                        st.alive, st.vid, n)
         lat = st.lattice
-        update_adhesions(st.alive, n, st.x, st.y, st.rx, st.ry, st.bound, st.node, st.l0,
-                         st.bond_fx, st.bond_fy, u_off, u_on, self.p_off, self.p_on,
-                         p.adhesion != "constant", p.adhesion == "catch_printed",
-                         ip["catch_k0"], ip["catch_k1"], ip["catch_f0"], ip["catch_f1"], ip["dt"],
-                         p.probability == "linear", p.bind_snap, self.bs[1], lat.x_min, lat.y_min,
-                         lat.a, lat.nx, lat.ny)
+        _adhesion_step(self.dyn_seed, st.step, st.alive, st.vid, n, st.x, st.y, st.rx, st.ry,
+                       st.bound, st.node, st.l0, st.bond_fx, st.bond_fy, self.p_off, self.p_on,
+                       p.adhesion != "constant", p.adhesion == "catch_printed", ip["catch_k0"],
+                       ip["catch_k1"], ip["catch_f0"], ip["catch_f1"], ip["dt"],
+                       p.probability == "linear", p.bind_snap, self.bs[1], lat.x_min, lat.y_min,
+                       lat.a, lat.nx, lat.ny)
         # 2. refinement
         # the boundary structure changes only with the topology (its loop areas are recomputed
         # from positions wherever they are used)

@@ -19,7 +19,7 @@ import numpy as np
 from numba import njit
 
 from .geometry import cell_geometry, cell_is_simple, polygon_is_simple, polygon_signed_area
-from .mesh import MAXVC, find_pos
+from .mesh import MAXVC, boundary_structure, find_pos
 
 __all__ = ["subdivide_edges", "merge_vertices", "t1_transitions", "T1_INTERNAL", "T1_WOUND_REMOVAL",
            "T1_WOUND_INSERTION", "T1_OUTER", "extrude_edge_cells", "absorb_small_cells"]
@@ -488,6 +488,29 @@ def _n_true(a, n):
     return t
 
 
+@njit(cache=True)
+def _refine_core(cells, cell_n, vc, vcn, x, y, alive, vid, bound, node, l0, bond_fx, bond_fy,
+                 n_vert, next_vid, L_max, L_min, L_star, L_seg, edge_flag, v_flag, n_edges,
+                 min_loop_area):
+    """:func:`refine`'s subdivision and merge in one call (the capacity made beforehand):
+    returns (n_vert, next_vid, n_split, n_merged, live vertices)."""
+    n0 = n_vert
+    new_flag = np.zeros(n_edges, np.int8)
+    n_vert, next_vid, n_split = subdivide_edges(
+        cells, cell_n, vc, vcn, x, y, alive, vid, bound, node, l0, bond_fx, bond_fy, n_vert,
+        next_vid, L_max, L_seg, edge_flag, n_edges, new_flag)
+    if n_split:
+        if v_flag.shape[0] == n0:
+            # a split changes no loop's membership, only adds vertices to it: extend the vertex
+            # flags instead of tracing the boundary again
+            v_flag = np.concatenate((v_flag, new_flag[:n_vert - n0]))
+        else:
+            v_flag = boundary_structure(cells, cell_n, vc, vcn, x, y, n_vert, min_loop_area)[1]
+    n_merged = merge_vertices(cells, cell_n, vc, vcn, x, y, alive, bound, node, n_vert, L_min,
+                              L_star, L_seg, v_flag)
+    return n_vert, next_vid, n_split, n_merged, _n_true(alive, n_vert)
+
+
 def refine(st, L_max, L_min, L_star, bs=None, return_boundary=False):
     """Edge refinement (step 2 of Section 3.13): subdivide, then merge. Returns (n_split,
     n_merged), and with ``return_boundary`` also the boundary structure of the refined mesh
@@ -495,27 +518,15 @@ def refine(st, L_max, L_min, L_star, bs=None, return_boundary=False):
     renumbers the vertices)."""
     if bs is None:
         bs = boundary(st)
-    edge_flag, v_flag = bs[0], bs[1]
-    L_seg = 2.0 * L_min
     n_edges = _total(st.cell_n)
-    st.ensure_capacity(n_edges, max_cell_growth=0)
-    # the widest loop may grow by one vertex per edge split in it; make room generously
-    st.ensure_capacity(0, max_cell_growth=8)
-    n0 = st.n_vert
-    new_flag = np.zeros(n_edges, np.int8)
-    st.n_vert, st.next_vid, n_split = subdivide_edges(
+    # a split adds a vertex per edge at most; the widest loop may grow by one vertex per edge
+    # split in it: make room generously
+    st.ensure_capacity(n_edges, max_cell_growth=8)
+    st.n_vert, st.next_vid, n_split, n_merged, n_live = _refine_core(
         st.cells, st.cell_n, st.vc, st.vcn, st.x, st.y, st.alive, st.vid, st.bound, st.node, st.l0,
-        st.bond_fx, st.bond_fy, st.n_vert, st.next_vid, L_max, L_seg, edge_flag, n_edges, new_flag)
-    if n_split:
-        if v_flag.shape[0] == n0:
-            # a split changes no loop's membership, only adds vertices to it: extend the vertex
-            # flags instead of tracing the boundary again
-            v_flag = np.concatenate([v_flag, new_flag[:st.n_vert - n0]])
-        else:
-            v_flag = boundary(st)[1]
-    n_merged = merge_vertices(st.cells, st.cell_n, st.vc, st.vcn, st.x, st.y, st.alive, st.bound,
-                              st.node, st.n_vert, L_min, L_star, L_seg, v_flag)
-    compacted = st.n_vert > 1.5 * max(1, _n_true(st.alive, st.n_vert)) + 64
+        st.bond_fx, st.bond_fy, st.n_vert, st.next_vid, L_max, L_min, L_star, 2.0 * L_min, bs[0],
+        bs[1], n_edges, 1.0)
+    compacted = st.n_vert > 1.5 * max(1, n_live) + 64
     if compacted:
         st.compact()
     if not return_boundary:
