@@ -131,6 +131,62 @@ def _frame_scalars(loop_v, loop_id, loop_kind, x, y, wlen, mode, cell_n, bound, 
             wv[:nw], wid[:nw])
 
 
+@njit(cache=True)
+def _frame_geometry(vid, x, y, bound, node, bond_fx, bond_fy, alive, n, cells, cell_n, wv):
+    """A frame's geometry output in one pass: the live vertices' ids, positions (um), bonds
+    and bond forces (nN; 0 where unbound), in slot order; the cell loops (int32, width the
+    longest loop, -1 padding) and the wound-loop vertices ``wv`` (int32) renumbered to those
+    live vertices."""
+    remap = np.full(x.shape[0], -1, np.int64)
+    m = 0
+    for v in range(n):
+        if alive[v]:
+            remap[v] = m
+            m += 1
+    o_vid = np.empty(m, vid.dtype)
+    o_x = np.empty(m)
+    o_y = np.empty(m)
+    o_b = np.empty(m, bound.dtype)
+    o_n = np.empty(m, node.dtype)
+    o_fx = np.empty(m)
+    o_fy = np.empty(m)
+    for v in range(n):
+        k = remap[v]
+        if k < 0:
+            continue
+        o_vid[k] = vid[v]
+        o_x[k] = x[v]
+        o_y[k] = y[v]
+        o_b[k] = bound[v]
+        o_n[k] = node[v]
+        o_fx[k] = bond_fx[v] if bound[v] == 1 else 0.0
+        o_fy[k] = bond_fy[v] if bound[v] == 1 else 0.0
+    nc = cell_n.shape[0]
+    w = 0
+    for i in range(nc):
+        w = max(w, cell_n[i])
+    cl = np.empty((nc, w), np.int32)
+    for i in range(nc):
+        for j in range(w):
+            c = cells[i, j]
+            cl[i, j] = remap[c] if c >= 0 else -1
+    o_wv = np.empty(wv.shape[0], np.int32)
+    for k in range(wv.shape[0]):
+        o_wv[k] = remap[wv[k]]
+    return o_vid, o_x, o_y, o_b, o_n, o_fx, o_fy, cl, o_wv
+
+
+@njit(cache=True)
+def _displacements32(rx, ry, r0x, r0y):
+    """Node displacements (um) as float32, rounded from the float64 differences."""
+    ux = np.empty(rx.shape[0], np.float32)
+    uy = np.empty(rx.shape[0], np.float32)
+    for j in range(rx.shape[0]):
+        ux[j] = rx[j] - r0x[j]
+        uy[j] = ry[j] - r0y[j]
+    return ux, uy
+
+
 class Recorder:
     """Collects frames of one run."""
 
@@ -202,22 +258,15 @@ class Recorder:
         s["max_step_displacement"].append(float(sim.max_disp))
         s["n_folded_cells"].append(sim.n_folded_cells())
         if p.output_geometry:
-            live = np.flatnonzero(alive)
-            remap = np.full(st.capacity, -1, np.int64)
-            remap[live] = np.arange(live.size)
-            cells = st.cells[:, :int(st.cell_n.max())]
-            cl = np.where(cells >= 0, remap[np.maximum(cells, 0)], -1)
-            self.geom.append(dict(
-                vid=st.vid[live].copy(), x=st.x[live].copy(), y=st.y[live].copy(),
-                bound=st.bound[live].copy(), node=st.node[live].copy(),
-                bfx=np.where(st.bound[live] == 1, st.bond_fx[live], 0.0),
-                bfy=np.where(st.bound[live] == 1, st.bond_fy[live], 0.0),
-                cells=cl.astype(np.int32), mode=st.mode.copy(), theta=st.theta.copy(),
-                wv=remap[wv].astype(np.int32),
-                wid=wid.astype(np.int32)))
+            vid, gx, gy, gb, gn, bfx, bfy, cl, wvr = _frame_geometry(
+                st.vid, st.x, st.y, st.bound, st.node, st.bond_fx, st.bond_fy, st.alive, n,
+                st.cells, st.cell_n, wv)
+            self.geom.append(dict(vid=vid, x=gx, y=gy, bound=gb, node=gn, bfx=bfx, bfy=bfy,
+                                  cells=cl, mode=st.mode.copy(), theta=st.theta.copy(), wv=wvr,
+                                  wid=wid.astype(np.int32)))
         if p.output_substrate and self.n_frames % p.substrate_every == 0:
             self.sub_t.append(st.t * 60.0)
-            self.sub_u.append(((st.rx - st.r0x).astype(np.float32), (st.ry - st.r0y).astype(np.float32)))
+            self.sub_u.append(_displacements32(st.rx, st.ry, st.r0x, st.r0y))
         self.n_frames += 1
 
     # ------------------------------------------------------------------ dataset
