@@ -240,3 +240,46 @@ def test_a_batch_refuses_files_of_another_point(point_runs, tmp_path):
     with pytest.raises(ValueError, match="no trajectory files"):
         summarize_batch({d.name: []}, tmp_path / "b.nc")
     assert not list(tmp_path.iterdir())
+
+
+def _concat(parts, reps):
+    return xr.concat([p.expand_dims(replicate=[k]) for p, k in zip(parts, reps)], dim="replicate",
+                     join="outer", combine_attrs="drop_conflicts")
+
+
+def test_replicates_stacked_as_xr_concat_stacks_them(point_runs):
+    """point_summary's direct stacking is xr.concat's result (values, dtypes, attributes with
+    conflicts dropped, variable order), on real summaries and on attributes that conflict,
+    hold NaN, arrays or lists."""
+    from woundheal.pipeline.summaries import _stack_replicates
+
+    d, _ = point_runs
+    files = sorted(d.glob("rep*.nc"))
+    parts = [summarize_run(f) for f in files]
+    reps = [int(f.stem[3:]) for f in files]
+    a, b = _stack_replicates(parts, reps), _concat(parts, reps)
+    xr.testing.assert_identical(a, b)
+    assert list(a.variables) == list(b.variables)
+    assert all(a[n].dtype == b[n].dtype for n in a.variables)
+    # attributes: equal ones kept, conflicting ones dropped, NaN equal to NaN
+    p = [s.copy(deep=True) for s in parts]
+    for k, s in enumerate(p):
+        s.attrs.update(same="x", nan=float("nan"), arr=np.array([1.0, np.nan]), lst=[1, 2],
+                       differs=k, only_first=1 if k == 0 else None)
+        if k:
+            del s.attrs["only_first"]
+        v = s[list(s.data_vars)[0]]
+        v.attrs.update(seed_attr=k, shared=3.5)
+    a, b = _stack_replicates(p, reps), _concat(p, reps)
+    xr.testing.assert_identical(a, b)
+    assert "differs" not in a.attrs and "only_first" in a.attrs and "nan" in a.attrs
+
+
+def test_replicates_with_different_time_axes_take_xr_concat(point_runs):
+    from woundheal.pipeline.summaries import _stack_replicates
+
+    d, _ = point_runs
+    files = sorted(d.glob("rep*.nc"))[:2]
+    parts = [summarize_run(f) for f in files]
+    parts[1] = parts[1].isel(t=slice(0, parts[1].sizes["t"] - 3))
+    assert _stack_replicates(parts, [0, 1]) is None

@@ -158,15 +158,92 @@ def point_summary(run_files, series_dt: float = 0.6) -> "xarray.Dataset":
     ``replicate``; series of runs with different t_max aligned on the longest time axis."""
     import xarray as xr
 
-    parts = []
+    parts, reps = [], []
     for f in sorted(run_files, key=_rep_of):
         t0 = time.perf_counter()
         s = summarize_run(f, series_dt)
-        parts.append(s.expand_dims(replicate=[_rep_of(f)]))
+        parts.append(s)
+        reps.append(_rep_of(f))
         log.info("summarized %s in %.1f s (%s)", f, time.perf_counter() - t0, s.attrs["summary_source"])
-    ds = xr.concat(parts, dim="replicate", join="outer", combine_attrs="drop_conflicts")
+    ds = _stack_replicates(parts, reps)
+    if ds is None:  # replicates that differ in variables or time axes: xarray aligns them
+        ds = xr.concat([p.expand_dims(replicate=[k]) for p, k in zip(parts, reps)], dim="replicate",
+                       join="outer", combine_attrs="drop_conflicts")
     ds.attrs["summary_source"] = ";".join(sorted({p.attrs["summary_source"] for p in parts}))
     return netcdf_safe(ds)
+
+
+def _same_attr(a, b) -> bool:
+    """Attribute equality as xarray's ``drop_conflicts`` tests it (``xarray.core.utils.
+    equivalent``): arrays element by element with NaN equal to NaN, lists item by item,
+    anything else by ``==`` or both null."""
+    import numpy as np
+    import pandas as pd
+
+    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+        a, b = np.asarray(a), np.asarray(b)
+        try:
+            np.broadcast_shapes(a.shape, b.shape)
+        except ValueError:
+            return False
+        return bool(np.all((a == b) | (pd.isnull(a) & pd.isnull(b))))
+    if isinstance(a, list) or isinstance(b, list):
+        return (isinstance(a, list) and isinstance(b, list) and len(a) == len(b)
+                and all(_same_attr(x, y) for x, y in zip(a, b)))
+    eq = a == b
+    return bool(eq) or bool(pd.isnull(a) and pd.isnull(b))
+
+
+def _drop_conflicts(attr_dicts) -> dict:
+    """xarray's ``combine_attrs="drop_conflicts"``: every key, first value, except the keys
+    whose values differ between the dicts that have them."""
+    out, bad = {}, set()
+    for d in attr_dicts:
+        for k, v in d.items():
+            if k in bad:
+                continue
+            if k not in out:
+                out[k] = v
+            elif not _same_attr(out[k], v):
+                bad.add(k)
+                del out[k]
+    return out
+
+
+def _stack_replicates(parts, reps):
+    """``xr.concat`` of the replicates' summaries along a new ``replicate`` dimension (values
+    ``reps``), outer join and ``combine_attrs="drop_conflicts"``, for the usual case where
+    the replicates share their variables (names, dims, shapes, dtypes, in the same order) and
+    their coordinates: then no alignment is needed and the variables are stacked directly,
+    a small part of xr.concat's per-variable cost. None otherwise. Tested identical to
+    xr.concat (tests/pipeline/test_summaries.py)."""
+    import numpy as np
+    import xarray as xr
+
+    first = parts[0]
+    names = list(first.data_vars)
+    coord_names = list(first.coords)
+    if "replicate" in first.dims or "replicate" in coord_names:
+        return None
+    fv = first.variables
+    for p in parts[1:]:
+        pv = p.variables
+        if list(p.data_vars) != names or list(p.coords) != coord_names:
+            return None
+        if any(not pv[c].identical(fv[c]) for c in coord_names):
+            return None
+        for n in names:
+            a, b = fv[n], pv[n]
+            if a.dims != b.dims or a.shape != b.shape or a.dtype != b.dtype:
+                return None
+    data = {}
+    for n in names:
+        vs = [p.variables[n] for p in parts]
+        data[n] = xr.Variable(("replicate",) + vs[0].dims, np.stack([v.values for v in vs]),
+                              _drop_conflicts(v.attrs for v in vs))
+    coords = {"replicate": np.asarray(reps)}
+    coords.update({c: fv[c] for c in coord_names})
+    return xr.Dataset(data, coords=coords, attrs=_drop_conflicts(p.attrs for p in parts))
 
 
 def summarize_point(run_files, out, series_dt: float = 0.6, log_path=None):
