@@ -424,8 +424,8 @@ class Simulation:
         self._check_move(dmax)
         # 6. polarity diffusion
         if ip["D_r"] > 0:
-            st.theta += math.sqrt(2.0 * ip["D_r"] * ip["dt"]) * normals(self.dyn_seed, STREAM_POLARITY,
-                                                                         st.step, st.n_cells)
+            st.theta += self._polarity_coef * normals(self.dyn_seed, STREAM_POLARITY, st.step,
+                                                      st.n_cells)
         st.t += ip["dt"]
         st.step += 1
 
@@ -448,10 +448,7 @@ class Simulation:
         """Steps 4-6 by :func:`_modes_and_move` (one kernel call): the same state as the
         step-by-step path, and the same errors."""
         st, p, ip = self.st, self.p, self.ip
-        cap = st.capacity
-        if self._vf[0].shape[0] != cap:  # the vertex arrays grew
-            self._vf = (np.zeros(cap), np.zeros(cap))
-        fx, fy = self._vf
+        fx, fy = self._vertex_forces()
         w, rw, lat = self.ws, self.rows, st.lattice
         seg_cell, seg_start, seg_len, wlen, areas, a_min, i, dmax = _modes_and_move(
             st.cells, st.cell_n, st.vc, st.vcn, bs[0], bs[1], st.x, st.y, st.mode, st.theta,
@@ -477,15 +474,19 @@ class Simulation:
         st = self.st
         return int(_count_folded(st.cells, st.cell_n, st.x, st.y))
 
+    def _vertex_forces(self):
+        """The vertex-force workspace (nN), reallocated only when the vertex arrays grew."""
+        cap = self.st.capacity
+        if self._vf[0].shape[0] != cap:
+            self._vf = (np.zeros(cap), np.zeros(cap))
+        return self._vf
+
     def forces(self, bs, seg, active=True):
         """Non-bond forces on vertices (cells, purse-string, and with ``active`` protrusion and
         self-propulsion) and spring forces on nodes (nN). The returned arrays are the step's
         workspace, overwritten by the next call."""
         st, p, ip = self.st, self.p, self.ip
-        cap = st.capacity
-        if self._vf[0].shape[0] != cap:  # the vertex arrays grew
-            self._vf = (np.zeros(cap), np.zeros(cap))
-        fx, fy = self._vf
+        fx, fy = self._vertex_forces()
         fnx, fny = self.ws.fnx, self.ws.fny
         edge_flag, v_flag = bs[0], bs[1]
         seg_cell, seg_start, seg_len, _ = seg
