@@ -21,16 +21,16 @@
 
 C01:
   verdict: PASS
-  reason: 'calibrated reading, CI grid: calibration claim: mixed closes first (median 115 min against crawling 142 and purse-string 165, MW p = 0.008 and
+  reason: 'calibrated reading, CI grid: calibration claim: mixed closes first (median 116 min against crawling 142 and purse-string 165, MW p = 0.008 and
     0.004)'
   decided_by: [t_c(M) < t_c(C), t_c(M) < t_c(PS)]
   stats:
-    't_c(M) < t_c(C): median M': {value: 115.0, rel: 0.05, abs: 0.001}
+    't_c(M) < t_c(C): median M': {value: 116.0, rel: 0.05, abs: 0.001}
     't_c(M) < t_c(C): C': {value: 142.0, rel: 0.05, abs: 0.001}
     't_c(M) < t_c(C): p': {value: 0.00794, rel: 0.5, abs: 0.01}
     't_c(M) < t_c(C): n': {value: 5.0, rel: 0.0, abs: 0.0}
     't_c(M) < t_c(C): #4': {value: 5.0, rel: 0.05, abs: 0.001}
-    't_c(M) < t_c(PS): median M': {value: 115.0, rel: 0.05, abs: 0.001}
+    't_c(M) < t_c(PS): median M': {value: 116.0, rel: 0.05, abs: 0.001}
     't_c(M) < t_c(PS): PS': {value: 165.0, rel: 0.05, abs: 0.001}
     't_c(M) < t_c(PS): p': {value: 0.00397, rel: 0.5, abs: 0.01}
     't_c(M) < t_c(PS): n': {value: 5.0, rel: 0.0, abs: 0.0}
@@ -38,11 +38,11 @@ C01:
 
 C02:
   verdict: PASS
-  reason: 'calibrated reading, CI grid: calibration claim: median mixed t_c 115 min, inside [45, 120] (above the captions'' 60-80 min); every wound open
+  reason: 'calibrated reading, CI grid: calibration claim: median mixed t_c 116 min, inside [45, 120] (above the captions'' 60-80 min); every wound open
     at 42 min'
   decided_by: [median t_c, open at 42 min]
   stats:
-    'median t_c: #0': {value: 115.0, rel: 0.05, abs: 0.001}
+    'median t_c: #0': {value: 116.0, rel: 0.05, abs: 0.001}
     'median t_c: #1': {value: 5.0, rel: 0.05, abs: 0.001}
     'open at 42 min: #0': {value: 1.0, rel: 0.05, abs: 0.001}
 
@@ -64,7 +64,7 @@ C04:
   decided_by: [non-decreasing]
   stats:
     'non-decreasing: dip k_p': {value: 4.0, rel: 0.05, abs: 0.001}
-    'non-decreasing: #1': {value: 0.0662, rel: 0.05, abs: 0.001}
+    'non-decreasing: #1': {value: 0.0637, rel: 0.05, abs: 0.001}
 
 C16:
   verdict: FAIL
@@ -94,42 +94,41 @@ C18:
   stats:
     'edge T_r < 0 in >= 90 % of frames: #0': {value: 1.0, rel: 0.05, abs: 0.001}
     'edge T_r < 0 in >= 90 % of frames: #1': {value: 1.0, rel: 0.05, abs: 0.001}
-    'rho(A, |T_r|) < 0: rho': {value: -0.838, rel: 0.05, abs: 0.001}
+    'rho(A, |T_r|) < 0: rho': {value: -0.855, rel: 0.05, abs: 0.001}
     'rho(A, |T_r|) < 0: #0': {value: 5.0, rel: 0.05, abs: 0.001}
     'rho(A, |T_r|) < 0: #1': {value: 5.0, rel: 0.05, abs: 0.001}
     'rho(A, |T_r|) < 0: #2': {value: 4.0, rel: 0.05, abs: 0.001}
-    'rho(A, |T_r|) < 0: #4': {value: -0.594, rel: 0.05, abs: 0.001}
+    'rho(A, |T_r|) < 0: #4': {value: -0.582, rel: 0.05, abs: 0.001}
 
 C28:
   verdict: PASS
-  reason: 'calibrated reading, CI grid: purse-string closure slows with substrate stiffness: r(t_c, E_s) = 0.84, p = 0.002'
+  reason: 'calibrated reading, CI grid: purse-string closure slows with substrate stiffness: r(t_c, E_s) = 0.82, p = 0.003'
   decided_by: ['r(t_c, E_s) > 0']
   stats:
-    'r(t_c, E_s) > 0: r': {value: 0.844, rel: 0.05, abs: 0.001}
-    'r(t_c, E_s) > 0: p': {value: 0.00212, rel: 0.5, abs: 0.01}
+    'r(t_c, E_s) > 0: r': {value: 0.822, rel: 0.05, abs: 0.001}
+    'r(t_c, E_s) > 0: p': {value: 0.00349, rel: 0.5, abs: 0.01}
 
 C29:
   verdict: PASS
   reason: 'calibrated reading, CI grid: crawling closure is not significantly stiffness-dependent on these seeds (r_C = -0.52, p = 0.12; faster on the stiffer
-    substrate) and |r_C| < r_PS = 0.84. Near the line: with the tissues of the BLAS-summed build (before 2026-12-23) r_C was -0.64 (p = 0.046), a FAIL'
+    substrate) and |r_C| < r_PS = 0.82. Near the line: with the tissues of the BLAS-summed build (before 2026-12-23) r_C was -0.64 (p = 0.046), a FAIL'
   decided_by: [r_C not significant, '|r_C| < r_PS']
   stats:
     'r_C not significant: r_C': {value: -0.522, rel: 0.05, abs: 0.001}
     'r_C not significant: p': {value: 0.122, rel: 0.5, abs: 0.01}
     '|r_C| < r_PS: |r_C|': {value: 0.522, rel: 0.05, abs: 0.001}
-    '|r_C| < r_PS: r_PS': {value: 0.844, rel: 0.05, abs: 0.001}
+    '|r_C| < r_PS: r_PS': {value: 0.822, rel: 0.05, abs: 0.001}
 
 C31:
   verdict: FAIL
-  reason: 'calibrated reading, CI grid: the mixed mode is fastest at E_s = 4 kPa but not significantly at 16 kPa, where crawling (130 min) is as fast (129
-    min, MW p = 0.5): the stiff substrate speeds crawling (C29) and slows the cable (C28)'
+  reason: 'calibrated reading, CI grid: the mixed mode is fastest at E_s = 4 kPa but not significantly at 16 kPa, where crawling (130 min) is as fast (128 min, MW p = 0.5): the stiff substrate speeds crawling (C29) and slows the cable (C28)'
   decided_by: [E_s = 16.0]
   stats:
     'E_s = 16.0: k_p*': {value: 4.0, rel: 0.05, abs: 0.001}
     'E_s = 16.0: t(0)': {value: 130.0, rel: 0.05, abs: 0.001}
-    'E_s = 16.0: t(1000)': {value: 213.0, rel: 0.05, abs: 0.001}
+    'E_s = 16.0: t(1000)': {value: 215.0, rel: 0.05, abs: 0.001}
     'E_s = 16.0: MW p': {value: 0.5, rel: 0.5, abs: 0.01}
-    'E_s = 16.0: #1': {value: 129.0, rel: 0.05, abs: 0.001}
+    'E_s = 16.0: #1': {value: 128.0, rel: 0.05, abs: 0.001}
     'E_s = 16.0: #2': {value: 0.0, rel: 0.05, abs: 0.001}
     'E_s = 16.0: #4': {value: 1000.0, rel: 0.05, abs: 0.001}
     'E_s = 16.0: #7': {value: 0.00397, rel: 0.05, abs: 0.001}
@@ -150,13 +149,13 @@ C35:
     the claim states'
   decided_by: [E_s = 4.0, E_s = 16.0]
   stats:
-    'E_s = 4.0: #0': {value: 25.1, rel: 0.05, abs: 0.001}
+    'E_s = 4.0: #0': {value: 25.4, rel: 0.05, abs: 0.001}
     'E_s = 4.0: #1': {value: -2.0, rel: 0.05, abs: 0.001}
     'E_s = 4.0: #2': {value: -17.6, rel: 0.05, abs: 0.001}
     'E_s = 4.0: #3': {value: 0.0, rel: 0.05, abs: 0.001}
-    'E_s = 16.0: #0': {value: 97.7, rel: 0.05, abs: 0.001}
-    'E_s = 16.0: #1': {value: 25.2, rel: 0.05, abs: 0.001}
-    'E_s = 16.0: #2': {value: -53.6, rel: 0.05, abs: 0.001}
+    'E_s = 16.0: #0': {value: 99.1, rel: 0.05, abs: 0.001}
+    'E_s = 16.0: #1': {value: 24.7, rel: 0.05, abs: 0.001}
+    'E_s = 16.0: #2': {value: -53.7, rel: 0.05, abs: 0.001}
     'E_s = 16.0: #3': {value: 0.0, rel: 0.05, abs: 0.001}
 
 C36:
@@ -170,7 +169,7 @@ C36:
     'levels passing: #0': {value: 2.0, rel: 0.05, abs: 0.001}
     'levels passing: #1': {value: 2.0, rel: 0.05, abs: 0.001}
     'levels passing: #2': {value: 2.0, rel: 0.05, abs: 0.001}
-    'levels passing: #4': {value: 3.04, rel: 0.05, abs: 0.001}
+    'levels passing: #4': {value: 3.07, rel: 0.05, abs: 0.001}
 
 C44:
   verdict: PASS
@@ -225,56 +224,56 @@ C51:
     'k_p = 4: rho': {value: -0.0348, rel: 0.05, abs: 0.001}
     'k_p = 4: p': {value: 0.924, rel: 0.5, abs: 0.01}
     'k_p = 4: n': {value: 10.0, rel: 0.0, abs: 0.0}
-    'k_p = 1e+03: rho': {value: 0.0348, rel: 0.05, abs: 0.001}
+    'k_p = 1e+03: rho': {value: -0.0348, rel: 0.05, abs: 0.001}
     'k_p = 1e+03: p': {value: 0.924, rel: 0.5, abs: 0.01}
     'k_p = 1e+03: n': {value: 10.0, rel: 0.0, abs: 0.0}
 
 C52:
   verdict: FAIL
-  reason: 'calibrated reading, CI grid: mixed is optimal at AR = 1 but its gain over crawling is not significant at AR = 2 (MW p = 0.21)'
+  reason: 'calibrated reading, CI grid: mixed is optimal at AR = 1 but its gain over crawling is not significant at AR = 2 (MW p = 0.27)'
   decided_by: [AR = 2.0]
   stats:
     'AR = 2.0: k_p*': {value: 4.0, rel: 0.05, abs: 0.001}
     'AR = 2.0: t(0)': {value: 123.0, rel: 0.05, abs: 0.001}
-    'AR = 2.0: t(1000)': {value: 173.0, rel: 0.05, abs: 0.001}
-    'AR = 2.0: MW p': {value: 0.21, rel: 0.5, abs: 0.01}
-    'AR = 2.0: #1': {value: 108.0, rel: 0.05, abs: 0.001}
+    'AR = 2.0: t(1000)': {value: 171.0, rel: 0.05, abs: 0.001}
+    'AR = 2.0: MW p': {value: 0.274, rel: 0.5, abs: 0.01}
+    'AR = 2.0: #1': {value: 109.0, rel: 0.05, abs: 0.001}
     'AR = 2.0: #2': {value: 0.0, rel: 0.05, abs: 0.001}
     'AR = 2.0: #4': {value: 1000.0, rel: 0.05, abs: 0.001}
     'AR = 2.0: #7': {value: 0.00397, rel: 0.05, abs: 0.001}
 
 C56:
   verdict: PASS
-  reason: 'calibrated reading, CI grid: for the concave wound mixed closes first (113 min against crawling 153 and purse-string 191)'
+  reason: 'calibrated reading, CI grid: for the concave wound mixed closes first (113 min against crawling 153 and purse-string 188)'
   decided_by: [eps = 0.2]
   stats:
     'eps = 0.2: #0': {value: 113.0, rel: 0.05, abs: 0.001}
     'eps = 0.2: #1': {value: 153.0, rel: 0.05, abs: 0.001}
-    'eps = 0.2: #2': {value: 191.0, rel: 0.05, abs: 0.001}
+    'eps = 0.2: #2': {value: 188.0, rel: 0.05, abs: 0.001}
     'eps = 0.2: #3': {value: 0.0159, rel: 0.05, abs: 0.001}
 
 C57:
   verdict: FAIL
-  reason: 'calibrated reading, CI grid: curvature sensing (127 min) is not within one SEM of the mixed mode (113 + 10.3 min) for the concave wound'
+  reason: 'calibrated reading, CI grid: curvature sensing (127 min) is not within one SEM of the mixed mode (113 + 10.2 min) for the concave wound'
   decided_by: [eps = 0.2]
   stats:
     'eps = 0.2: #0': {value: 127.0, rel: 0.05, abs: 0.001}
     'eps = 0.2: #1': {value: 113.0, rel: 0.05, abs: 0.001}
-    'eps = 0.2: #2': {value: 10.3, rel: 0.05, abs: 0.001}
+    'eps = 0.2: #2': {value: 10.2, rel: 0.05, abs: 0.001}
 
 C58:
   verdict: PASS
-  reason: 'calibrated reading, CI grid: purse-string edge speed rises with local curvature (slope a = 9.9 um^2/hr, bootstrap p = 0.001)'
+  reason: 'calibrated reading, CI grid: purse-string edge speed rises with local curvature (slope a = 10.3 um^2/hr, bootstrap p = 0.001)'
   decided_by: [slope a > 0, v_n(kappa<-0.05) < v_n(kappa>0.05)]
   stats:
-    'slope a > 0: a': {value: 9.91, rel: 0.05, abs: 0.001}
-    'slope a > 0: b': {value: 1.85, rel: 0.05, abs: 0.001}
+    'slope a > 0: a': {value: 10.3, rel: 0.05, abs: 0.001}
+    'slope a > 0: b': {value: 1.86, rel: 0.05, abs: 0.001}
     'slope a > 0: p_boot': {value: 0.000999, rel: 0.5, abs: 0.01}
     'slope a > 0: #1': {value: 2.0, rel: 0.05, abs: 0.001}
     'v_n(kappa<-0.05) < v_n(kappa>0.05): n': {value: 94.0, rel: 0.0, abs: 0.0}
     'v_n(kappa<-0.05) < v_n(kappa>0.05): #0': {value: -14.1, rel: 0.05, abs: 0.001}
-    'v_n(kappa<-0.05) < v_n(kappa>0.05): #1': {value: 3.43, rel: 0.05, abs: 0.001}
-    'v_n(kappa<-0.05) < v_n(kappa>0.05): #3': {value: 32409.0, rel: 0.05, abs: 0.001}
+    'v_n(kappa<-0.05) < v_n(kappa>0.05): #1': {value: 3.49, rel: 0.05, abs: 0.001}
+    'v_n(kappa<-0.05) < v_n(kappa>0.05): #3': {value: 31890.0, rel: 0.05, abs: 0.001}
 
 C59:
   verdict: PASS
@@ -295,7 +294,7 @@ C64:
     'mode bin at 0: #0': {value: 0.0, rel: 0.05, abs: 0.001}
     'unimodal: #0': {value: 0.0, rel: 0.05, abs: 0.001}
     'unimodal: #1': {value: 0.5, rel: 0.05, abs: 0.001}
-    '|theta| > 3pi/4 < 0.1: #0': {value: 0.0901, rel: 0.05, abs: 0.001}
+    '|theta| > 3pi/4 < 0.1: #0': {value: 0.0902, rel: 0.05, abs: 0.001}
 
 C65:
   verdict: PASS
@@ -305,7 +304,7 @@ C65:
   stats:
     'circvar C > PS: p_boot': {value: 0.000999, rel: 0.5, abs: 0.01}
     'circvar C > PS: #0': {value: 0.605, rel: 0.05, abs: 0.001}
-    'circvar C > PS: #1': {value: 0.487, rel: 0.05, abs: 0.001}
+    'circvar C > PS: #1': {value: 0.488, rel: 0.05, abs: 0.001}
     'secondary peak at pi: #0': {value: 0.111, rel: 0.05, abs: 0.001}
     'secondary peak at pi: #1': {value: 157.5, rel: 0.05, abs: 0.001}
     'secondary peak at pi: #2': {value: 0.0712, rel: 0.05, abs: 0.001}
@@ -317,8 +316,8 @@ C66:
     against 0.791, p = 0.66)'
   decided_by: [G(4) < G(1e+03)]
   stats:
-    'G(4) < G(1e+03): median 4': {value: 0.802, rel: 0.05, abs: 0.001}
-    'G(4) < G(1e+03): 1e+03': {value: 0.791, rel: 0.05, abs: 0.001}
+    'G(4) < G(1e+03): median 4': {value: 0.803, rel: 0.05, abs: 0.001}
+    'G(4) < G(1e+03): 1e+03': {value: 0.788, rel: 0.05, abs: 0.001}
     'G(4) < G(1e+03): p': {value: 0.655, rel: 0.5, abs: 0.01}
     'G(4) < G(1e+03): n': {value: 5.0, rel: 0.0, abs: 0.0}
     'G(4) < G(1e+03): #0': {value: 4.0, rel: 0.05, abs: 0.001}
@@ -327,20 +326,20 @@ C66:
 
 C67:
   verdict: FAIL
-  reason: 'calibrated reading, CI grid: guidance does not fall with p0 between 3.6 and 4.2 at k_p = 0 or 1000 (rho = 0.52 and 0.59 > 0); it does at k_p
+  reason: 'calibrated reading, CI grid: guidance does not fall with p0 between 3.6 and 4.2 at k_p = 0 or 1000 (rho = 0.52 at both > 0); it does at k_p
     = 4 (rho = -0.66, p = 0.037)'
   decided_by: [k_p = 0, k_p = 1e+03]
   stats:
     'k_p = 0: rho': {value: 0.522, rel: 0.05, abs: 0.001}
     'k_p = 0: p': {value: 0.122, rel: 0.5, abs: 0.01}
     'k_p = 0: n': {value: 10.0, rel: 0.0, abs: 0.0}
-    'k_p = 1e+03: rho': {value: 0.592, rel: 0.05, abs: 0.001}
-    'k_p = 1e+03: p': {value: 0.0715, rel: 0.5, abs: 0.01}
+    'k_p = 1e+03: rho': {value: 0.522, rel: 0.05, abs: 0.001}
+    'k_p = 1e+03: p': {value: 0.122, rel: 0.5, abs: 0.01}
     'k_p = 1e+03: n': {value: 10.0, rel: 0.0, abs: 0.0}
 
 C68:
   verdict: FAIL
-  reason: 'calibrated reading, CI grid: the T1 rate does not rise significantly with p0 between 3.6 and 4.2 in any mode (p 0.07-0.92, 5 replicates)'
+  reason: 'calibrated reading, CI grid: the T1 rate does not rise significantly with p0 between 3.6 and 4.2 in any mode (p 0.07-0.77, 5 replicates)'
   decided_by: [k_p = 0, k_p = 4, k_p = 1e+03]
   stats:
     'k_p = 0: rho': {value: 0.104, rel: 0.05, abs: 0.001}
@@ -349,8 +348,8 @@ C68:
     'k_p = 4: rho': {value: 0.592, rel: 0.05, abs: 0.001}
     'k_p = 4: p': {value: 0.0715, rel: 0.5, abs: 0.01}
     'k_p = 4: n': {value: 10.0, rel: 0.0, abs: 0.0}
-    'k_p = 1e+03: rho': {value: -0.0348, rel: 0.05, abs: 0.001}
-    'k_p = 1e+03: p': {value: 0.924, rel: 0.5, abs: 0.01}
+    'k_p = 1e+03: rho': {value: 0.104, rel: 0.05, abs: 0.001}
+    'k_p = 1e+03: p': {value: 0.774, rel: 0.5, abs: 0.01}
     'k_p = 1e+03: n': {value: 10.0, rel: 0.0, abs: 0.0}
 
 C69:
@@ -361,9 +360,9 @@ C69:
   stats:
     'p0 = 4.2: argmax k_p': {value: 4.0, rel: 0.05, abs: 0.001}
     'p0 = 4.2: 0/4': {value: 0.579, rel: 0.05, abs: 0.001}
-    'p0 = 4.2: #1': {value: 7.33, rel: 0.05, abs: 0.001}
+    'p0 = 4.2: #1': {value: 7.34, rel: 0.05, abs: 0.001}
     'p0 = 4.2: #2': {value: 16.3, rel: 0.05, abs: 0.001}
-    'p0 = 4.2: #3': {value: 7.59, rel: 0.05, abs: 0.001}
+    'p0 = 4.2: #3': {value: 7.34, rel: 0.05, abs: 0.001}
     'p0 = 4.2: #4': {value: 1000.0, rel: 0.05, abs: 0.001}
 
 C70:
@@ -409,22 +408,22 @@ C71:
 
 C77:
   verdict: FAIL
-  reason: 'calibrated reading, CI grid: switching T1s off raises the mean tissue energy (by 302) but in only 3 of 5 pairs (Wilcoxon p = 0.16 > 0.05 with
+  reason: 'calibrated reading, CI grid: switching T1s off raises the mean tissue energy (by 283) but in only 3 of 5 pairs (Wilcoxon p = 0.22 > 0.05 with
     5 pairs)'
   decided_by: [E_tissue off > on]
   stats:
-    'E_tissue off > on: Wilcoxon p': {value: 0.156, rel: 0.5, abs: 0.01}
-    'E_tissue off > on: #0': {value: 302.0, rel: 0.05, abs: 0.001}
+    'E_tissue off > on: Wilcoxon p': {value: 0.219, rel: 0.5, abs: 0.01}
+    'E_tissue off > on: #0': {value: 283.0, rel: 0.05, abs: 0.001}
     'E_tissue off > on: #1': {value: 3.0, rel: 0.05, abs: 0.001}
     'E_tissue off > on: #2': {value: 5.0, rel: 0.05, abs: 0.001}
     'E_tissue off > on: #3': {value: 0.0, rel: 0.05, abs: 0.001}
 
 C79:
   verdict: PASS
-  reason: 'calibrated reading, CI grid: T1s on close faster than T1s off (115 against 240 min, censored, p = 0.004)'
+  reason: 'calibrated reading, CI grid: T1s on close faster than T1s off (116 against 240 min, censored, p = 0.004)'
   decided_by: [t_c(on) < t_c(off)]
   stats:
-    't_c(on) < t_c(off): median on': {value: 115.0, rel: 0.05, abs: 0.001}
+    't_c(on) < t_c(off): median on': {value: 116.0, rel: 0.05, abs: 0.001}
     't_c(on) < t_c(off): off': {value: 240.0, rel: 0.05, abs: 0.001}
     't_c(on) < t_c(off): p': {value: 0.00375, rel: 0.5, abs: 0.01}
     't_c(on) < t_c(off): n': {value: 5.0, rel: 0.0, abs: 0.0}
@@ -432,12 +431,12 @@ C79:
 
 C81:
   verdict: FAIL
-  reason: 'calibrated reading, CI grid: pooled over the CI sweeps rho(<SE>, t_c) = -0.05 (p = 0.61): the sweeps'' signs differ (the radius sweep positive,
+  reason: 'calibrated reading, CI grid: pooled over the CI sweeps rho(<SE>, t_c) = -0.05 (p = 0.63): the sweeps'' signs differ (the radius sweep positive,
     the others negative)'
   decided_by: ['pooled rho < 0, p < 0.001']
   stats:
-    'pooled rho < 0, p < 0.001: rho': {value: -0.0534, rel: 0.05, abs: 0.001}
-    'pooled rho < 0, p < 0.001: p': {value: 0.607, rel: 0.5, abs: 0.01}
+    'pooled rho < 0, p < 0.001: rho': {value: -0.0502, rel: 0.05, abs: 0.001}
+    'pooled rho < 0, p < 0.001: p': {value: 0.629, rel: 0.5, abs: 0.01}
 
 C82:
   verdict: FAIL

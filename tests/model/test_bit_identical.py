@@ -30,14 +30,22 @@ def trajectory_sha256(ds) -> str:
 
 
 # Params(t_max=3.0, output_substrate=True), seed 7: 3 simulated minutes, substrate recorded
-SHORT = "7a6340ef96ec88e318caebe168b34cd4cc93878c9742a3d95a95daf703d1beef"
+SHORT = "46fc7e5684390ca34ad0a251e0833fa933dd940f3c0d5db80cbd9a723eecbdab"
+# the same at A07's 30 um margin, the default until 2026-12-24 (its pin from before the
+# default moved to 10 um: the 30 um code path is unchanged)
+SHORT_M30 = "7a6340ef96ec88e318caebe168b34cd4cc93878c9742a3d95a95daf703d1beef"
 # Params(), seed 0: the default wound to closure (1,896 steps, a few seconds)
-DEFAULT = "624e4189dd1a59b79a2379da26f317126dd92a2f0f9c3bc0a34b87d0cd0a553b"
+DEFAULT = "55d81d0c130998cefee7a66500896bb0b4c71a827bafee7f7fb6f3e12d286c15"
 
 
 def test_short_run_is_bit_identical():
     ds = woundheal.simulate(Params(t_max=3.0, output_substrate=True), seed=7)
     assert trajectory_sha256(ds) == SHORT
+
+
+def test_short_run_at_30um_margin_is_bit_identical():
+    ds = woundheal.simulate(Params(t_max=3.0, output_substrate=True, substrate_margin=30.0), seed=7)
+    assert trajectory_sha256(ds) == SHORT_M30
 
 
 @pytest.mark.slow

@@ -52,10 +52,12 @@ def test_mobility_is_the_rescaling_of_friction_and_active_forces():
 def test_literal_reading_trajectory_unchanged():
     """The literal reading at mobility 1 is pinned: wound area at 15 min of the default wound, seed
     1. Commit 73308dc (before the readings existed) gave 603.56 on the tissues of the BLAS-summed
-    build; the value below is that run on the machine-independent build of commit 7e877fa."""
+    build; the value below is that run on the machine-independent build of commit 7e877fa, at
+    A07's 30 um substrate margin (the default then)."""
     import woundheal
 
-    ds = woundheal.simulate(Params(reading="literal", t_max=15.0, output_geometry=False), seed=1)
+    ds = woundheal.simulate(Params(reading="literal", t_max=15.0, output_geometry=False,
+                                   substrate_margin=30.0), seed=1)
     assert float(ds["wound_area"].values[-1]) == 615.0041554443637
 
 

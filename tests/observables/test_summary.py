@@ -32,6 +32,18 @@ def test_summary_is_scalar_with_units(traj):
     assert "Fig" in s["mean_strain_energy"].attrs["figure"]
 
 
+def test_summary_without_coords_is_the_summary_with_them_dropped(traj, traj_censored):
+    """``coords=False`` builds the Dataset from the bare variables: the same variables, values,
+    attributes and order as building it with the parameters' coordinates and dropping them."""
+    for t in (traj, traj_censored):
+        a = O.summarize(t)
+        a = a.drop_vars(list(a.coords))
+        b = O.summarize(t, coords=False)
+        xr.testing.assert_identical(a, b)
+        assert list(a.variables) == list(b.variables) and a.attrs == b.attrs
+        assert not b.coords
+
+
 def test_summaries_stack_into_a_grid(tmp_path):
     runs = [O.summarize(small(kp, seed)) for kp in (0.0, 4.0) for seed in (1, 2)]
     grid = O.stack_runs(runs, dims=("k_p",))

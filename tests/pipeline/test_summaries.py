@@ -283,3 +283,26 @@ def test_replicates_with_different_time_axes_take_xr_concat(point_runs):
     parts = [summarize_run(f) for f in files]
     parts[1] = parts[1].isel(t=slice(0, parts[1].sizes["t"] - 3))
     assert _stack_replicates(parts, [0, 1]) is None
+
+
+def test_run_summary_is_the_merged_summary(point_runs):
+    """summarize_run builds its Dataset in one construction; the result is that of the merge and
+    item assignments it replaced: values, attributes, the index ``t`` and the variable order."""
+    from woundheal.model.trajectory import read
+    from woundheal.observables import summarize
+    from woundheal.pipeline.summaries import _series
+
+    d, _ = point_runs
+    for f in sorted(d.glob("rep*.nc")):
+        ds = read(f)
+        ref = summarize(ds)
+        ref = ref.drop_vars(list(ref.coords))
+        params = json.loads(ds.attrs["params"])
+        ref = ref.merge(_series(ds, 0.6, float(params["t_max"])))
+        ref["failed"] = xr.Variable((), 0, dict(units="1", long_name="1 if the model could not complete the run"))
+        ref["seed"] = xr.Variable((), int(ds.attrs["seed"]))
+        got = summarize_run(f)
+        ref.attrs = got.attrs
+        xr.testing.assert_identical(got, ref)
+        assert list(got.variables) == list(ref.variables) and list(got.xindexes) == ["t"]
+        assert got.attrs["summary_source"] == "woundheal.observables.summarize"

@@ -97,11 +97,11 @@ class Params:
     h_s: float = _f(5.0, "um", 0.1, 100.0, "substrate thickness")
     substrate: str = _f("elastic", "-", doc="elastic (node friction), quasistatic or rigid",
                         spec="A02", choices=("elastic", "quasistatic", "rigid"))
-    substrate_margin: float = _f(30.0, "um", 5.0, 200.0, "substrate beyond the tissue box; outer ring "
-                                 "fixed (A07: 30 um). Below 30 um the 30 um lattice is cropped, so "
-                                 "its nodes under the tissue stay put; 10 um: a third fewer nodes, "
-                                 "14 % off the step, t_c and <SE> within 0.2 % of 30 um (docs/accuracy.md)",
-                                 spec="A07")
+    substrate_margin: float = _f(10.0, "um", 5.0, 200.0, "substrate beyond the tissue box; outer ring "
+                                 "fixed. Below A07's 30 um the 30 um lattice is cropped, so its nodes "
+                                 "under the tissue stay put; 10 um (default): a third fewer nodes than "
+                                 "30 um, t_c and <SE> within 0.2 % of it (docs/accuracy.md)",
+                                 spec="A07, docs/accuracy.md")
     # --- focal adhesions ---
     k_f: float = _f(4e5, "nN um^-1", 1.0, 1e9, "adhesion spring stiffness (explicit integrator only)")
     k_off: float = _f(25.0, "hr^-1", 0.0, 1e4, "unbinding rate")

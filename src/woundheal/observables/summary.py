@@ -65,7 +65,7 @@ def _at(t, y, when):
 
 
 def summarize(trajectory, law: str = "paper", h_g: float | None = None, traction_stride: int = 1,
-              traction: bool = True) -> xr.Dataset:
+              traction: bool = True, coords: bool = True) -> xr.Dataset:
     """Every scalar observable of one run as a Dataset of 0-d variables, each with ``units``,
     ``long_name`` and the paper ``figure`` (or claim) it serves (every sweep figure: Fig 1G,
     2A-E, 3A-C/F, 4C-E, S4-S14 Figs; the variables and their units are listed in
@@ -74,7 +74,9 @@ def summarize(trajectory, law: str = "paper", h_g: float | None = None, traction
     ``law``: stress law of the traction observables ("paper", used by the figures, spec A27);
     ``h_g``: traction grid spacing (um; default the run's ``grid_spacing``);
     ``traction_stride``: use every n-th stored substrate frame for the traction reductions;
-    ``traction=False`` skips the traction reductions (they become NaN).
+    ``traction=False`` skips the traction reductions (they become NaN);
+    ``coords=False`` leaves out the parameters' 0-d coordinates (the pipeline keeps them in
+    the ``params`` attribute).
     """
     f = frames(trajectory)
     out = {}
@@ -274,7 +276,12 @@ def summarize(trajectory, law: str = "paper", h_g: float | None = None, traction
         for name in PATTERN_REDUCTIONS:
             out[name] = xr.DataArray(np.nan, attrs=dict(missing=f"{type(e).__name__}: {e}"))
 
-    ds = xr.Dataset(out, coords=params_coords(f))
+    if coords:
+        ds = xr.Dataset(out, coords=params_coords(f))
+    else:
+        # the same Dataset without coordinates, from the bare variables: a fifth of the cost of
+        # aligning some 160 DataArrays (tests/observables/test_summary.py)
+        ds = xr.Dataset({k: v.variable for k, v in out.items()})
     ds.attrs.update(params=json.dumps(f.params, sort_keys=True), seed=int(f.seed),
                     woundheal_version=str(f.ds.attrs.get("woundheal_version", "")),
                     stop_reason=str(f.ds.attrs.get("stop_reason", "")), traction_law=law,

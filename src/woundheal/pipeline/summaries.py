@@ -127,8 +127,7 @@ def summarize_run(path, series_dt: float = 0.6, t_end: float | None = None) -> "
     try:
         from ..observables import summarize
 
-        s = summarize(ds)
-        s = s.drop_vars(list(s.coords), errors="ignore")
+        s = summarize(ds, coords=False)
         source = "woundheal.observables.summarize"
     except Exception as e:  # noqa: BLE001 - any failure of the observables falls back
         log.warning("observables.summarize failed on %s (%s: %s); using the minimal fallback summary",
@@ -138,12 +137,17 @@ def summarize_run(path, series_dt: float = 0.6, t_end: float | None = None) -> "
     params = json.loads(ds.attrs.get("params", "{}"))
     if t_end is None:
         t_end = float(params.get("t_max", float(ds["time"].values[-1])))
-    s = s.merge(_series(ds, series_dt, t_end))
-    s["failed"] = xr.Variable((), 0, dict(units="1", long_name="1 if the model could not complete the run"))
-    s["seed"] = xr.Variable((), int(ds.attrs.get("seed", -1)))
-    s.attrs = dict(summary_source=source, run_id=str(ds.attrs.get("run_id", run_id(params))),
-                   params=json.dumps(params, sort_keys=True), stop_reason=str(ds.attrs.get("stop_reason", "")))
-    return s
+    ser = _series(ds, series_dt, t_end)
+    variables = {k: v.variable for k, v in s.data_vars.items()}
+    variables.update((k, v.variable) for k, v in ser.data_vars.items())
+    variables["t"] = ser["t"].variable  # named after its dimension: the index coordinate
+    variables["failed"] = xr.Variable((), 0, dict(units="1", long_name="1 if the model could not complete the run"))
+    variables["seed"] = xr.Variable((), int(ds.attrs.get("seed", -1)))
+    attrs = dict(summary_source=source, run_id=str(ds.attrs.get("run_id", run_id(params))),
+                 params=json.dumps(params, sort_keys=True), stop_reason=str(ds.attrs.get("stop_reason", "")))
+    # one construction instead of merge + two item assignments (each a full merge): the result
+    # is theirs, variable order included (tests/pipeline/test_summaries.py)
+    return xr.Dataset(variables, coords={k: s[k].variable for k in s.coords}, attrs=attrs)
 
 
 def _rep_of(path) -> int:
