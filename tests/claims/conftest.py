@@ -37,9 +37,12 @@ def ci_run(tmp_path_factory):
     for f in (ROOT / "config").glob("*.yaml"):   # config.yaml and any study files rules read from config/
         shutil.copy(f, wd / "config" / f.name)
     t0 = time.perf_counter()
-    # the report job is always re-run: it is seconds, and package code changes do not trigger it
+    # the report job is always re-run: it is seconds, and package code changes do not trigger it.
+    # Its figures are named: left to itself the report also reads any figure summary already on
+    # disk (S8, which S11 copies from, in a reused directory), and the pinned verdicts are those
+    # of the CI targets alone (C82 counts 7 of 9 cells, not 8 of 10)
     run_snakemake(wd, "-j2", "--scheduler", "greedy", "--rerun-incomplete", "--forcerun", "claims_report",
-                  "--config", "scale=ci", "--", *CI_TARGETS, "report")
+                  "--config", "scale=ci", f"report_figures={','.join(CI_TARGETS)}", "--", *CI_TARGETS, "report")
     wall = time.perf_counter() - t0
     with open(wd / "results" / "report" / "claims.csv") as fh:
         rows = {r["id"]: r for r in csv.DictReader(fh) if not r["variant"]}
