@@ -16,6 +16,16 @@ from snakemake.utils import min_version
 
 min_version("9.0")
 
+# Snakemake 9 wakes its scheduler once a second per finished job, each pass stat-ing every input
+# of every waiting job: at most one pending wake-up instead (woundheal.pipeline.scheduler)
+from snakemake.logging import logger as _slogger
+
+from woundheal.pipeline.scheduler import single_reevaluation_timer
+
+if not single_reevaluation_timer():
+    _slogger.warning("woundheal: Snakemake's scheduler is not the one woundheal.pipeline.scheduler "
+                     "patches; its re-evaluation timers are left as they are")
+
 # a YAML error in config/config.yaml as one line naming the file and line (Snakemake names neither)
 from woundheal.pipeline.configuration import ConfigError, read_config_file
 

@@ -181,11 +181,20 @@ def step_profile(sim, n=200) -> dict:
     return out
 
 
+def tyssue_euler_ms(text: str):
+    """(cells, ms) of the first block's explicit Euler step in ../shared/anchors/tyssue_bench.py's
+    output (the 154-cell sheet), or None."""
+    m = re.search(r"cells=(\d+).*?\neuler_step\S*\s+([\d.]+) us/call", text, re.S)
+    return (int(m.group(1)), float(m.group(2)) / 1e3) if m else None
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="skip the full run to closure")
     ap.add_argument("--big", action="store_true", help="also time a step at 10,000 cells")
-    ap.add_argument("--tyssue-python", help="a Python with tyssue installed (../shared/anchors/setup.sh)")
+    ap.add_argument("--tyssue-python", default=os.environ.get("WOUNDHEAL_TYSSUE_PYTHON"),
+                    help="a Python with tyssue installed (../shared/anchors/setup.sh DIR makes DIR/venv/bin/python; "
+                         "default $WOUNDHEAL_TYSSUE_PYTHON)")
     args = ap.parse_args()
 
     import numpy as np
@@ -273,7 +282,14 @@ def main():
             if args.tyssue_python:
                 r = subprocess.run([args.tyssue_python, str(SHARED / "anchors" / "tyssue_bench.py")],
                                    capture_output=True, text=True)
-                print("    tyssue (measured now):", r.stdout.strip().replace("\n", "; "))
+                ty = tyssue_euler_ms(r.stdout)
+                if ty:
+                    cells, ms = ty
+                    print(f"    tyssue explicit Euler step (gradient, set_pos, update_all) on {cells} cells "
+                          f"(measured now, median): {ms:.2f} ms -> tyssue / our full step {ms / t_step:.0f}x "
+                          f"(goal >= 100x; our step includes the substrate and adhesions tyssue lacks)")
+                else:
+                    print("    tyssue benchmark gave no Euler step:", (r.stdout + r.stderr).strip()[-400:])
             else:
                 print(f"    tyssue explicit step on 154 cells: 23.6 ms (../shared/anchors/README.md, not "
                       f"measured here: no tyssue installed) -> tyssue / our full step about "
