@@ -31,10 +31,11 @@ def test_many_passes_leave_one_pending_timer():
     cls = _fake()
     assert single_reevaluation_timer(cls) and single_reevaluation_timer(cls)  # idempotent
     s = cls()
-    before = threading.active_count()
+    before = set(threading.enumerate())
     for _ in range(200):
         s._schedule_reevalutation(0.2)
-    assert threading.active_count() == before + 1 and cls.calls == 0
+    started = set(threading.enumerate()) - before  # threads that end meanwhile do not count
+    assert len(started) == 1 and cls.calls == 0
     time.sleep(0.5)
     assert _wakeups(s._open_jobs) == 1  # one wake-up per timespan, not one per pass
     s._schedule_reevalutation(0.05)  # the next pass after it fired starts the next timer
@@ -42,10 +43,11 @@ def test_many_passes_leave_one_pending_timer():
     assert _wakeups(s._open_jobs) == 1
     # timers are per scheduler, and daemon threads (they never hold up the exit)
     a, b = cls(), cls()
+    before = set(threading.enumerate())
     a._schedule_reevalutation(10.0)
     b._schedule_reevalutation(10.0)
-    timers = [t for t in threading.enumerate() if isinstance(t, threading.Timer) and t.is_alive()]
-    assert len(timers) >= 2 and all(t.daemon for t in timers)
+    timers = set(threading.enumerate()) - before
+    assert len(timers) == 2 and all(isinstance(t, threading.Timer) and t.daemon for t in timers)
 
 
 def test_an_unexpected_scheduler_keeps_its_own_behaviour():

@@ -13,8 +13,8 @@ strace, 2026-12-24; docs/pipeline.md, "The scheduler's own cost").
 :func:`single_reevaluation_timer` replaces that method with one that keeps at most one timer
 pending per scheduler (a daemon thread, so it never delays the exit): the rate limit is
 re-evaluated once a timespan as before, and finished jobs still wake the scheduler at once.
-The workflow calls it from ``workflow/rules/common.smk``; where Snakemake's internals differ
-from what it expects it changes nothing and says so in the log.
+The Snakefile calls it; where Snakemake's scheduler lacks the method it changes nothing, and
+the Snakefile says so in the log.
 """
 from __future__ import annotations
 
@@ -28,7 +28,8 @@ _MARK = "_woundheal_single_timer"
 def single_reevaluation_timer(cls=None) -> bool:
     """Patch ``cls`` (default Snakemake's ``JobScheduler``) so that at most one re-evaluation
     timer is pending per scheduler. Returns True if patched now or before, False if ``cls``
-    lacks the method or its ``_open_jobs`` semaphore is not where expected (nothing changed)."""
+    lacks the method (nothing changed). A scheduler without the ``_open_jobs`` semaphore the
+    timer releases keeps its own method's behaviour, call by call."""
     if cls is None:
         try:
             from snakemake.scheduling.job_scheduler import JobScheduler as cls
