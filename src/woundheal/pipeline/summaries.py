@@ -12,7 +12,7 @@ import math
 import time
 from pathlib import Path
 
-from ..io.netcdf import netcdf_safe, write_netcdf, write_summary
+from ..io.netcdf import netcdf_safe, read_groups, write_netcdf, write_summary
 from .grid import run_id
 from .joblog import job_log, log
 
@@ -324,11 +324,12 @@ def summarize_figure(inputs, table, out=None, series_dt: float = 0.6, reuse=None
         if f.name.startswith("rep"):
             runs_by_id.setdefault(f.parent.name, {})[_rep_of(f)] = f
             continue
-        with xr.open_datatree(f) as tree:
-            if tree.children:  # a batch of point summaries (summarize_batch): a group per point
-                cache.update({rid: node.to_dataset().load() for rid, node in tree.children.items()})
-            else:  # one point's summary (summarize_point), named by its folder
-                cache[f.parent.name] = tree.to_dataset().load()
+        groups = read_groups(f)
+        if groups:  # a batch of point summaries (summarize_batch): a group per point
+            cache.update(groups)
+        else:  # one point's summary (summarize_point), named by its folder
+            with xr.open_dataset(f) as d:
+                cache[f.parent.name] = d.load()
 
     def point(rid, reps):
         if rid not in cache:
