@@ -1,6 +1,6 @@
-"""The fast netCDF group writer and reader (`woundheal.io.netcdf.write_tree`, `read_groups`)
-against xarray's own `DataTree.to_netcdf` and `open_datatree`: the same datasets back, to the
-variable order, index order, dtypes and attributes."""
+"""The fast netCDF writers and group reader (`woundheal.io.netcdf.write_dataset`, `write_tree`,
+`read_groups`) against xarray's own `to_netcdf`, `open_dataset` and `open_datatree`: the same
+datasets back, to the variable order, index order, dtypes, attributes and on-disk encodings."""
 import numpy as np
 import pytest
 import xarray as xr
@@ -111,3 +111,59 @@ def test_read_groups_names_an_unreadable_file(tmp_path, content):
 def test_read_groups_names_a_missing_file(tmp_path):
     with pytest.raises(OSError, match="missing.nc"):
         read_groups(tmp_path / "missing.nc")
+
+
+def _structure(path) -> list:
+    """Every variable's name, dimensions, dtype, attributes, filters and chunking in file order."""
+    import netCDF4
+
+    with netCDF4.Dataset(path) as nc:
+        return [[(d, len(v), v.isunlimited()) for d, v in nc.dimensions.items()],
+                [(v.name, v.dimensions, v.dtype, {a: repr(v.getncattr(a)) for a in v.ncattrs()},
+                  v.filters(), v.chunking()) for v in nc.variables.values()],
+                {a: repr(nc.getncattr(a)) for a in nc.ncattrs()}]
+
+
+def test_write_dataset_writes_what_xarray_writes(tmp_path, monkeypatch):
+    ds = _sweep(1)
+    enc = {"area": {"zlib": True, "complevel": 4}, "n_t1": {"zlib": True, "complevel": 4}}
+    ds.to_netcdf(tmp_path / "xarray.nc", engine="netcdf4", encoding=enc)
+
+    def not_used(*a, **k):
+        raise AssertionError("write_netcdf fell back to Dataset.to_netcdf")
+
+    monkeypatch.setattr(xr.Dataset, "to_netcdf", not_used)
+    write_netcdf(ds, tmp_path / "ours.nc", encoding=enc)
+    with xr.open_dataset(tmp_path / "xarray.nc") as a, xr.open_dataset(tmp_path / "ours.nc") as b:
+        _same({"": a.load()}, {"": b.load()})
+        for k in a.variables:
+            drop = ("source",)
+            assert repr({e: v for e, v in a[k].encoding.items() if e not in drop}) == \
+                   repr({e: v for e, v in b[k].encoding.items() if e not in drop}), k
+    assert _structure(tmp_path / "xarray.nc") == _structure(tmp_path / "ours.nc")
+
+
+def test_trajectory_write_is_xarray_s_file(tmp_path):
+    """A real trajectory (every output switched on) through trajectory.write and through
+    to_netcdf with the same encodings: the same file contents."""
+    from woundheal.model.params import Params
+    from woundheal.model.simulation import simulate
+    from woundheal.model.trajectory import COMPRESSION, write
+
+    ds = simulate(Params(N=30, t_max=0.5, output_geometry=True, output_substrate=True), seed=3)
+    write(ds, tmp_path / "ours.nc", "integers")
+    enc = {k: {"zlib": True, "complevel": 4} for k, v in ds.data_vars.items()
+           if v.ndim >= 2 and v.dtype.kind in COMPRESSION["integers"]}
+    assert enc  # the test covers compressed variables
+    ds.to_netcdf(tmp_path / "xarray.nc", engine="netcdf4", encoding=enc)
+    with xr.open_dataset(tmp_path / "xarray.nc") as a, xr.open_dataset(tmp_path / "ours.nc") as b:
+        xr.testing.assert_identical(a.load(), b.load())
+    assert _structure(tmp_path / "xarray.nc") == _structure(tmp_path / "ours.nc")
+
+
+def test_write_dataset_rejects_what_xarray_rejects(tmp_path):
+    ds = _sweep(1)
+    ds.attrs["nested"] = {"a": 1}
+    with pytest.raises(TypeError, match="nested"):
+        write_netcdf(ds, tmp_path / "bad.nc")
+    assert not list(tmp_path.iterdir())  # nothing half-written

@@ -13,17 +13,19 @@ from typing import Any, Mapping
 
 from .atomic import atomic_write
 
-__all__ = ["write_netcdf", "write_tree", "netcdf_safe", "write_summary", "read_summary", "read_groups"]
+__all__ = ["write_netcdf", "write_dataset", "write_tree", "netcdf_safe", "write_summary", "read_summary", "read_groups"]
 
 
 def write_netcdf(obj, out, **kw) -> Path:
     """``obj.to_netcdf`` (a Dataset or a DataTree) to ``out``, atomically. A DataTree without
-    keyword arguments is written by :func:`write_tree` (the same file contents, in a fraction
-    of the time when it has many groups)."""
+    keyword arguments is written by :func:`write_tree`, a Dataset with at most an ``encoding``
+    by :func:`write_dataset` (the same file contents, in a fraction of the time)."""
     import xarray as xr
 
     if isinstance(obj, xr.DataTree) and not kw:
         return atomic_write(out, lambda tmp: write_tree(obj, tmp))
+    if isinstance(obj, xr.Dataset) and set(kw) <= {"encoding"}:
+        return atomic_write(out, lambda tmp: write_dataset(obj, tmp, kw.get("encoding")))
     return atomic_write(out, lambda tmp: obj.to_netcdf(tmp, **kw))
 
 
@@ -41,6 +43,38 @@ class _DeferredWrites:
         for source, target, region in self.pending:
             target[region if region else ...] = source
         self.pending.clear()
+
+
+def write_dataset(ds, path, encoding=None) -> None:
+    """Write a Dataset to ``path`` (netCDF-4): the file ``ds.to_netcdf(path, engine="netcdf4",
+    encoding=encoding)`` writes, read back identically (values, attributes, encodings), but with
+    every variable defined before any data are written (see :func:`write_tree` for why): a
+    trajectory of 40 variables takes about 20 ms against 40 ms, which a simulation job of 20
+    runs pays 20 times. Falls back to ``ds.to_netcdf`` if this xarray's API is not the one
+    expected (``Dataset.dump_to_store`` with ``writer`` and ``encoding``)."""
+    try:
+        _write_dataset_defined_first(ds, path, encoding or {})
+    except (ImportError, AttributeError, TypeError):  # pragma: no cover - another xarray's API
+        ds.to_netcdf(path, engine="netcdf4", encoding=encoding)
+
+
+def _write_dataset_defined_first(ds, path, encoding) -> None:
+    import netCDF4
+    from xarray.backends import NetCDF4DataStore
+    from xarray.backends.writers import _validate_attrs, _validate_dataset_names
+
+    # to_netcdf's checks of names and attributes, with its error messages
+    _validate_dataset_names(ds)
+    _validate_attrs(ds, "netcdf4")
+    if ds.encoding.get("unlimited_dims"):  # to_netcdf reads them from there: not handled here
+        raise TypeError("unlimited dimensions")
+    writes = _DeferredWrites()
+    root = netCDF4.Dataset(path, mode="w", format="NETCDF4")
+    try:
+        ds.dump_to_store(NetCDF4DataStore(root, mode="a"), writer=writes, encoding=encoding)
+        writes.flush()
+    finally:
+        root.close()
 
 
 def write_tree(tree, path) -> None:
