@@ -145,7 +145,7 @@ def measured(results: Path) -> list[str]:
     if over:
         lines.append(f"  {len(over)} simulation jobs: median job wall {statistics.median([o + s for o, s in zip(over, sims)]):.1f} s, "
                      f"median simulate() wall {statistics.median(sims):.1f} s, median overhead "
-                     f"{statistics.median(over):.2f} s/job ({100 * sum(over) / max(1e-9, sum(over) + sum(sims)):.0f} % of job time)")
+                     f"{statistics.median(over):.2f} s/job ({100 * sum(over) / max(1e-9, sum(over) + sum(sims)):.1f} % of job time)")
     sm, sm_over, n_pts = [], [], 0
     for b in sorted((results / "benchmarks" / "summarize").glob("*.tsv")):
         wall = float(b.read_text().splitlines()[1].split("\t")[0])
@@ -159,7 +159,7 @@ def measured(results: Path) -> list[str]:
     if sm:
         lines.append(f"  {len(sm)} point-summary jobs: median wall {statistics.median(sm):.1f} s"
                      + (f"; {n_pts} points, start-up and writing {sum(sm_over) / 60:.1f} min "
-                        f"({100 * sum(sm_over) / sum(sm):.0f} % of their job time)" if sm_over else ""))
+                        f"({100 * sum(sm_over) / sum(sm):.1f} % of their job time)" if sm_over else ""))
     # every job's own wall time (Snakemake benchmark: files), summed: the workflow's wall time on
     # c cores is about this sum / c when the cores are kept busy (the greedy scheduler does)
     by_rule: dict[str, float] = {}
