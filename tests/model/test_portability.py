@@ -1,4 +1,5 @@
-"""A trajectory does not depend on which BLAS kernels the machine's CPU selects.
+"""A trajectory does not depend on which BLAS kernels, or which NumPy SIMD loops, the machine's
+CPU selects.
 
 OpenBLAS picks its dot-product kernel (and so its summation order) by CPU model; a reduction
 through BLAS in the numerics made the relaxed initial tissue, and with it every trajectory, differ
@@ -36,3 +37,49 @@ def _digest(coretype: str) -> str:
 def test_trajectory_independent_of_blas_kernel():
     a, b = _digest("Prescott"), _digest("Haswell")
     assert a == b, "the trajectory depends on the BLAS kernel: a reduction goes through BLAS"
+
+
+def _avx512_targets() -> list:
+    """NumPy's AVX-512 dispatch targets on this machine (empty without AVX-512)."""
+    try:
+        from numpy._core._multiarray_umath import __cpu_dispatch__, __cpu_features__
+    except ImportError:  # pragma: no cover - NumPy < 2
+        return []
+    if not __cpu_features__.get("AVX512F"):
+        return []
+    return [t for t in __cpu_dispatch__ if "AVX512" in t or t == "X86_V4"]
+
+
+def _digest_env(**env) -> str:
+    r = subprocess.run([sys.executable, "-c", CODE], env=dict(os.environ, **env), capture_output=True,
+                       text=True, timeout=600)
+    if r.returncode != 0:
+        pytest.fail(f"simulation with {env} failed:\n{r.stderr[-2000:]}")
+    return r.stdout.strip().splitlines()[-1]
+
+
+def test_trajectory_independent_of_numpy_avx512():
+    """NumPy's AVX-512 loops of arctan2, exp, log, power, ... round some last bits unlike its
+    other loops (which call the C library), so a machine with AVX-512 once cut another wound
+    from the same tissue; the numerics call none of them outside numba kernels."""
+    targets = _avx512_targets()
+    if not targets:
+        pytest.skip("this CPU has no AVX-512: NumPy's AVX-512 loops cannot run here")
+    assert _digest_env() == _digest_env(NPY_DISABLE_CPU_FEATURES=" ".join(targets)), \
+        "the trajectory depends on NumPy's AVX-512 loops: a transcendental ufunc outside numba"
+
+
+def test_polar_angle_is_the_c_library_s_atan2():
+    import math
+
+    import numpy as np
+
+    from woundheal.model.tissue import polar_angle
+
+    rng = np.random.default_rng(0)
+    y, x = rng.normal(0, 30, 1000), rng.normal(0, 30, 1000)
+    x[:4] = [0.0, -0.0, 1.0, -1.0]
+    y[:4] = [0.0, 0.0, -0.0, -0.0]
+    got = polar_angle(y, x)
+    want = np.array([math.atan2(a, b) for a, b in zip(y, x)])
+    assert got.tobytes() == want.tobytes()

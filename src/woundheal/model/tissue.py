@@ -64,9 +64,21 @@ def wound_curve(shape: str, R: float, AR: float = 1.0, eps: float = 0.0, n: int 
     return r * np.cos(phi), r * np.sin(phi)
 
 
+@njit(cache=True)
+def polar_angle(y, x):
+    """atan2(y, x) elementwise (rad), by the C library's scalar atan2: what ``np.arctan2``
+    returns on a CPU without AVX-512. NumPy's AVX-512 arctan2 (and exp, log, power, ...) rounds
+    some last bits differently, and the angle places the wound's vertices, so a machine with
+    AVX-512 would otherwise cut another wound and grow another realization of every seed."""
+    out = np.empty(x.shape[0])
+    for k in range(x.shape[0]):
+        out[k] = math.atan2(y[k], x[k])
+    return out
+
+
 def _inside_curve(x, y, shape, R, AR, eps):
     r = np.hypot(x, y)
-    return r < wound_radius_at(np.arctan2(y, x), shape, R, AR, eps)
+    return r < wound_radius_at(polar_angle(np.asarray(y, float), np.asarray(x, float)), shape, R, AR, eps)
 
 
 # ----------------------------------------------------------------------------- Voronoi patch
@@ -416,7 +428,7 @@ def _project(st, wound, wv=None):
     if wv is None:
         bs = topology.boundary(st)
         wv = np.flatnonzero(bs[1][:st.n_vert] == 1)
-    phi = np.arctan2(st.y[wv], st.x[wv])
+    phi = polar_angle(st.y[wv], st.x[wv])
     r = wound_radius_at(phi, shape, R, AR, eps)
     st.x[wv] = r * np.cos(phi)
     st.y[wv] = r * np.sin(phi)
