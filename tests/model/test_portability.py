@@ -26,12 +26,17 @@ print(h.hexdigest())
 """
 
 
-def _digest(coretype: str) -> str:
-    env = dict(os.environ, OPENBLAS_CORETYPE=coretype, OPENBLAS_VERBOSE="0")
-    r = subprocess.run([sys.executable, "-c", CODE], env=env, capture_output=True, text=True, timeout=600)
+def _digest_env(**env) -> str:
+    """The trajectory digest of CODE run in a fresh interpreter with ``env`` added."""
+    r = subprocess.run([sys.executable, "-c", CODE], env=dict(os.environ, **env), capture_output=True,
+                       text=True, timeout=600)
     if r.returncode != 0:
-        pytest.fail(f"simulation with OPENBLAS_CORETYPE={coretype} failed:\n{r.stderr[-2000:]}")
+        pytest.fail(f"simulation with {env} failed:\n{r.stderr[-2000:]}")
     return r.stdout.strip().splitlines()[-1]
+
+
+def _digest(coretype: str) -> str:
+    return _digest_env(OPENBLAS_CORETYPE=coretype, OPENBLAS_VERBOSE="0")
 
 
 def test_trajectory_independent_of_blas_kernel():
@@ -48,14 +53,6 @@ def _avx512_targets() -> list:
     if not __cpu_features__.get("AVX512F"):
         return []
     return [t for t in __cpu_dispatch__ if "AVX512" in t or t == "X86_V4"]
-
-
-def _digest_env(**env) -> str:
-    r = subprocess.run([sys.executable, "-c", CODE], env=dict(os.environ, **env), capture_output=True,
-                       text=True, timeout=600)
-    if r.returncode != 0:
-        pytest.fail(f"simulation with {env} failed:\n{r.stderr[-2000:]}")
-    return r.stdout.strip().splitlines()[-1]
 
 
 def test_trajectory_independent_of_numpy_avx512():

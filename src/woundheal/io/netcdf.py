@@ -86,8 +86,8 @@ def write_tree(tree, path) -> None:
     define mode and flushes the file's metadata, all groups' of it. The cost per variable grows
     with everything written before it: a figure summary of 10 sweeps (1,700 variables) took
     15.8 s, against 1.4 s defined first. Falls back to ``tree.to_netcdf`` if this xarray's
-    store API is not the one expected (``conventions.encode_dataset_coordinates``,
-    ``NetCDF4DataStore(root, group=...).store``)."""
+    store API is not the one expected (``Dataset.dump_to_store`` with ``writer``,
+    ``NetCDF4DataStore(root, group=...)``)."""
     try:
         _write_tree_defined_first(tree, path)
     except (ImportError, AttributeError, TypeError):  # pragma: no cover - another xarray's API
@@ -96,7 +96,6 @@ def write_tree(tree, path) -> None:
 
 def _write_tree_defined_first(tree, path) -> None:
     import netCDF4
-    from xarray import conventions
     from xarray.backends import NetCDF4DataStore
 
     writes = _DeferredWrites()
@@ -104,10 +103,8 @@ def _write_tree_defined_first(tree, path) -> None:
     try:
         for node in tree.subtree:
             at_root = node is tree
-            ds = node.to_dataset(inherit=at_root)
             store = NetCDF4DataStore(root, group=None if at_root else node.path, mode="a")
-            variables, attrs = conventions.encode_dataset_coordinates(ds)
-            store.store(variables, attrs, set(), writes)
+            node.to_dataset(inherit=at_root).dump_to_store(store, writer=writes)
         writes.flush()
     finally:
         root.close()

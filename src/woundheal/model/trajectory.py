@@ -14,8 +14,7 @@ import numpy as np
 from numba import njit
 
 from .adhesion import bond_energy
-from ..io.atomic import atomic_write
-from ..io.netcdf import write_dataset
+from ..io.netcdf import write_netcdf
 from .energy import purse_string_energy, tissue_energy
 from .geometry import cell_geometry
 from .motility import PS, purse_string_edges
@@ -435,7 +434,7 @@ def write(ds, path, compression: str = "integers") -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     enc = {k: {"zlib": True, "complevel": 4} for k, v in ds.data_vars.items()
            if v.ndim >= 2 and v.dtype.kind in COMPRESSION[compression]}
-    return atomic_write(path, lambda tmp: write_dataset(ds, tmp, enc))
+    return write_netcdf(ds, path, encoding=enc)
 
 
 def read(path):
