@@ -5,10 +5,12 @@
 Prints, for the default scene (150 cells, R = 15 um, k_p = 4/hr, elastic substrate,
 dt = 3.6 s): wall time of one run to closure, simulated minutes per wall second, steps per
 second, peak memory, where the time of a step goes, the first-call JIT time (fresh process,
-empty numba cache) and the cached start-up of a fresh process (import to first step); then the
-cost of one force evaluation and one step at 150 and 1,000 cells beside Surface Evolver's
-``m 0; g`` on a 144-cell patch timed in the same run (and tyssue's explicit step when a Python
-with tyssue is given; otherwise the figure of ../shared/spec/reference-systems.md, labelled so).
+empty numba cache) and the cached start-up of a fresh process (import to first step), a default
+run in a fresh process and the floor under it (the libraries' start-up with no model work); then
+the cost of one force evaluation and one step at 150 and 1,000 cells beside Surface Evolver's
+``m 0; g`` on a 144-cell patch (and tyssue's explicit step when a Python with tyssue is given;
+otherwise the figure of ../shared/spec/reference-systems.md, labelled so), the three timed in
+turn, three rounds, the best of each kept.
 """
 from __future__ import annotations
 
@@ -69,6 +71,39 @@ end_of_process()
 """
 
 
+#: what every run in a fresh process pays before any model work: the interpreter, numba's import,
+#: numba's target start-up at the first call of a cached kernel (it imports scipy.linalg for its
+#: BLAS check) and xarray's import (the trajectory is a Dataset); goal 1 cannot go below it
+_FLOOR_CODE = """
+import time
+t0 = time.perf_counter()
+import numba
+t1 = time.perf_counter()
+import numpy as np
+from woundheal.model.simulation import _count_flag
+_count_flag(np.zeros(3, np.int8), 3, 1)
+t2 = time.perf_counter()
+import xarray
+t3 = time.perf_counter()
+print(t1 - t0, t2 - t1, t3 - t2, flush=True)
+from woundheal.cli import end_of_process   # as _RUN_CODE ends
+end_of_process()
+"""
+
+
+def library_floor(n: int = 3) -> list:
+    """[(process wall, numba import, first cached kernel, xarray import)] of ``n`` fresh
+    processes (numba cache warm: one unmeasured process fills it), seconds."""
+    subprocess.run([sys.executable, "-c", _FLOOR_CODE], capture_output=True, check=True)
+    res = []
+    for _ in range(n):
+        t = time.perf_counter()
+        r = subprocess.run([sys.executable, "-c", _FLOOR_CODE], capture_output=True, text=True,
+                           check=True)
+        res.append((time.perf_counter() - t, *(float(v) for v in r.stdout.split())))
+    return res
+
+
 def fresh_default_run(cache: str, n: int = 3) -> list:
     """[(process wall, import, start-up, run, steps, t_c, from cache)] of ``n`` fresh processes
     (the numba cache and the tissue cache warm: one unmeasured process fills them)."""
@@ -104,14 +139,12 @@ def full_step_ms(p, n=100, warm=10, blocks=5):
     return 1e3 * best, s
 
 
-def evolver_ms_per_eval(n_eval=100, runs=3) -> float | None:
-    """Surface Evolver's ``m 0; g`` on the 144-cell anchor patch (ms per iteration): the best of
-    ``runs`` runs of ``g n_eval``."""
-    times = [t for t in (_evolver_once(n_eval) for _ in range(runs)) if t is not None]
-    return min(times) if times else None
+ROUNDS = 3  # goal 2: our step, Evolver and tyssue, each timed once per round
 
 
 def _evolver_once(n_eval) -> float | None:
+    """Surface Evolver's ``m 0; g`` on the 144-cell anchor patch: ms per iteration of one run of
+    ``g n_eval`` (None without Evolver)."""
     exe = shutil.which("evolver")
     gen = SHARED / "anchors" / "gen_fe.py"
     if exe is None or not gen.exists():
@@ -219,24 +252,37 @@ def main():
                       f"substrate, first step) {start:.2f} s + run {run:.2f} s ({n} steps, t_c = "
                       f"{tc:.1f} min, tissue from cache: {bool(hit)}); interpreter and exit "
                       f"{wall - imp - start - run:.2f} s")
+        for wall, nb, kern, xr in library_floor():
+            print(f"  floor, no model work: process {wall:.2f} s wall: numba import {nb:.2f} s + "
+                  f"numba start-up at the first cached kernel {kern:.2f} s + xarray import "
+                  f"{xr:.2f} s; interpreter and exit {wall - nb - kern - xr:.2f} s (goal: the "
+                  f"whole run < 1.0 s, start-up < 0.3 s)")
 
     print("== default scene ==")
-    run_step = None
     if not args.quick:
         simulate_cached = woundheal.simulate
+        # each run followed by a block of single steps (the benchmark's step), three rounds: the
+        # goal compares the two, and the machine drifts between moments
+        run_steps, block_steps = [], []
         with tempfile.TemporaryDirectory() as cache:
             simulate_cached(Params(t_max=0.6), seed=0, tissue_cache=cache)
             wall = math.inf
-            for _ in range(3):  # best of 3, as the single step below is a best of blocks
+            for _ in range(ROUNDS):
                 t0 = time.perf_counter()
                 ds = simulate_cached(Params(), seed=0, tissue_cache=cache)
-                wall = min(wall, time.perf_counter() - t0)
+                w = time.perf_counter() - t0
+                wall = min(wall, w)
+                run_steps.append(1e3 * (w - ds.attrs["tissue_time_s"]) / int(ds.attrs["n_steps"]))
+                block_steps.append(full_step_ms(Params(), n=100)[0])
         n = int(ds.attrs["n_steps"])
         tsim = float(ds.time[-1])
-        run_step = 1e3 * (wall - ds.attrs["tissue_time_s"]) / n
-        print(f"  one run (geometry recorded, tissue cached; best of 3): {wall:.2f} s wall ({ds.attrs['tissue_time_s']:.2f} s "
+        run_step = min(run_steps)
+        print(f"  one run (geometry recorded, tissue cached; best of {ROUNDS}): {wall:.2f} s wall ({ds.attrs['tissue_time_s']:.2f} s "
               f"tissue), {n} steps, closed={bool(ds.attrs['closed'])}, t_end={tsim:.1f} min; "
-              f"{run_step:.3f} ms per step averaged over the run (recording included)")
+              f"{run_step:.3f} ms per step averaged over the run (recording included; rounds "
+              + ", ".join(f"{t:.3f}" for t in run_steps) + " ms), the single step after each run "
+              + ", ".join(f"{t:.3f}" for t in block_steps) + f" ms: run / step {run_step / min(block_steps):.2f} "
+              f"(goal <= 1.3; per round " + ", ".join(f"{r / b:.2f}" for r, b in zip(run_steps, block_steps)) + ")")
     print(f"  peak memory (this process so far): {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024:.0f} MiB")
     sim = Simulation(Params(), 0)
     for _ in range(20):
@@ -254,10 +300,31 @@ def main():
           f"(every {sim.p.frame_interval} steps)")
 
     print("== goal 2: one step at 150 cells against Evolver and tyssue; goal 3: cost per step ==")
-    ev = evolver_ms_per_eval()
     sizes = [(150, 15.0), (1000, 30.0)] + ([(10000, 60.0)] if args.big else [])
     for N, R in sizes:
-        t_step, s = full_step_ms(Params(N=N, R=R), n=100 if N <= 1000 else 20)
+        if N == 150:
+            # the three timed in turn, ROUNDS times, and the best of each kept: the machine's
+            # speed drifts by up to a third within minutes, so a ratio of two moments would
+            # measure the drift
+            ours, evs, tys = [], [], []
+            for _ in range(ROUNDS):
+                t_step, s = full_step_ms(Params(N=N, R=R), n=100)
+                ours.append(t_step)
+                ev = _evolver_once(100)
+                if ev is not None:
+                    evs.append(ev)
+                if args.tyssue_python:
+                    r = subprocess.run([args.tyssue_python, str(SHARED / "anchors" / "tyssue_bench.py")],
+                                       capture_output=True, text=True)
+                    ty = tyssue_euler_ms(r.stdout)
+                    if ty:
+                        tys.append(ty)
+                    else:
+                        print("    tyssue benchmark gave no Euler step:", (r.stdout + r.stderr).strip()[-400:])
+            t_step = min(ours)
+            ev = min(evs) if evs else None
+        else:
+            t_step, s = full_step_ms(Params(N=N, R=R), n=100 if N <= 1000 else 20)
         st = s.st
         fx = np.zeros(st.capacity)
         fy = np.zeros(st.capacity)
@@ -273,30 +340,31 @@ def main():
               f"full step (with substrate, adhesions, topology; best block of 5) {t_step:.3f} ms = "
               f"{1e3 * t_step / st.n_vert:.2f} us per vertex, {1e6 * t_step / st.rx.size:.1f} ns per node")
         if N == 150:
+            print(f"    our full step in the {ROUNDS} rounds: " + ", ".join(f"{t:.3f}" for t in ours) + " ms")
             if ev:
-                print(f"    Surface Evolver m 0; g on 144 cells / 336 vertices (measured now, best of 3): {ev:.2f} ms -> "
-                      f"Evolver / our full step {ev / t_step:.0f}x (goal >= 40x); Evolver / our cell "
-                      f"forces {ev / t_force:.0f}x")
+                print(f"    Surface Evolver m 0; g on 144 cells / 336 vertices (measured now, in turn with "
+                      f"ours, best of {len(evs)}): {ev:.2f} ms (rounds: "
+                      + ", ".join(f"{t:.2f}" for t in evs) + f") -> Evolver / our full step "
+                      f"{ev / t_step:.0f}x (goal >= 40x; per round "
+                      + ", ".join(f"{e / o:.0f}x" for e, o in zip(evs, ours)) + f"); Evolver / our "
+                      f"cell forces {ev / t_force:.0f}x")
             else:
                 print("    Surface Evolver not available: no ratio")
             if args.tyssue_python:
-                r = subprocess.run([args.tyssue_python, str(SHARED / "anchors" / "tyssue_bench.py")],
-                                   capture_output=True, text=True)
-                ty = tyssue_euler_ms(r.stdout)
-                if ty:
-                    cells, ms = ty
+                if tys:
+                    cells = tys[0][0]
+                    ms = min(t for _, t in tys)
                     print(f"    tyssue explicit Euler step (gradient, set_pos, update_all) on {cells} cells "
-                          f"(measured now, median): {ms:.2f} ms -> tyssue / our full step {ms / t_step:.0f}x "
-                          f"(goal >= 100x; our step includes the substrate and adhesions tyssue lacks)")
-                else:
-                    print("    tyssue benchmark gave no Euler step:", (r.stdout + r.stderr).strip()[-400:])
+                          f"(measured now, in turn with ours; best of {len(tys)} runs' medians): "
+                          f"{ms:.2f} ms (rounds: " + ", ".join(f"{t:.2f}" for _, t in tys)
+                          + f") -> tyssue / our full step {ms / t_step:.0f}x (goal >= 100x; per round "
+                          + ", ".join(f"{t / o:.0f}x" for (_, t), o in zip(tys, ours))
+                          + "; our step includes the substrate and adhesions tyssue lacks)")
             else:
                 print(f"    tyssue explicit step on 154 cells: 23.6 ms (../shared/anchors/README.md, not "
                       f"measured here: no tyssue installed) -> tyssue / our full step about "
                       f"{23.6 / t_step:.0f}x (goal >= 100x; our step includes the substrate and "
                       f"adhesions tyssue lacks)")
-            if run_step:
-                print(f"    whole run's mean step / this step: {run_step / t_step:.2f} (goal <= 1.3)")
             for m in (30.0, 10.0, 5.0):
                 tm, sm = full_step_ms(Params(substrate_margin=m), n=100)
                 print(f"    substrate_margin {m:g} um: {sm.st.rx.size} nodes, full step {tm:.3f} ms")

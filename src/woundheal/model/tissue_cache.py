@@ -26,7 +26,10 @@ from ..io.atomic import atomic_write
 from .state import SimState
 
 # bump when make_wounded_tissue changes what it builds: old entries then simply stop matching
-TISSUE_VERSION = 4  # 4: FIRE power and norms summed in index order (tissue._dot2), not by BLAS
+# 4: FIRE power and norms summed in index order (tissue._dot2), not by BLAS; 5: the wound cut's
+# polar angles by the C library's atan2 (tissue.polar_angle): entries written on an AVX-512 CPU
+# before it hold the other realization of every seed
+TISSUE_VERSION = 5
 
 TISSUE_FIELDS = ("N", "A0", "P0", "Gamma", "K", "n_lloyd", "shape", "R", "AR", "flower_eps",
                  "L_max", "L_min", "L_star", "v0", "D_r", "mu", "mobility", "relax_time")
