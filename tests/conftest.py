@@ -12,6 +12,31 @@ from woundheal.model.tissue import hexagonal_patch
 REPO = Path(__file__).resolve().parents[1]
 SHARED = Path(os.environ.get("WOUNDHEAL_SHARED", REPO.parent / "shared"))
 
+#: the numerical stack the bit-for-bit pins (tests/model/test_bit_identical.py, the claims' CI
+#: verdicts) were last verified with, on x86-64 with and without AVX-512 (2026-12-25)
+PINS_VERIFIED_WITH = {"numpy": "2.4.6", "numba": "0.68.1", "llvmlite": "0.50.0", "scipy": "1.17.1"}
+
+
+def numeric_stack() -> dict:
+    """Installed versions of the packages whose code sets the trajectories' bits."""
+    from importlib.metadata import version
+
+    return {k: version(k) for k in PINS_VERIFIED_WITH}
+
+
+def pytest_report_header(config):
+    # when a pinned hash fails on a new machine, the first question is whether the stack or the
+    # CPU changed: print both at the top of every run
+    import llvmlite.binding as ll
+
+    have = numeric_stack()
+    avx512 = bool(ll.get_host_cpu_features().get("avx512f"))
+    differ = {k: f"{have[k]} (pins: {v})" for k, v in PINS_VERIFIED_WITH.items() if have[k] != v}
+    return [f"numerical stack: " + ", ".join(f"{k} {v}" for k, v in have.items())
+            + f"; CPU {ll.get_host_cpu_name()}, AVX-512 {'yes' if avx512 else 'no'}",
+            "bit-for-bit pins verified with this stack" if not differ else
+            "bit-for-bit pins verified with another stack: " + ", ".join(f"{k} {v}" for k, v in differ.items())]
+
 
 @pytest.fixture
 def three_cells():

@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 import woundheal
+from conftest import PINS_VERIFIED_WITH, numeric_stack  # tests/conftest.py
 from woundheal import Params
 
 # attributes that vary from run to run or from install to install
@@ -29,6 +30,14 @@ def trajectory_sha256(ds) -> str:
     return h.hexdigest()
 
 
+def _why() -> str:
+    """The failure's first suspects: the numerical stack against the one the pins were made with."""
+    have = numeric_stack()
+    return ("trajectory differs from its pin; numerical stack " + ", ".join(f"{k} {v}" for k, v in have.items())
+            + " (pins verified with " + ", ".join(f"{k} {v}" for k, v in PINS_VERIFIED_WITH.items())
+            + "). A refactoring must not change it; a change meant to change the numbers updates the pin.")
+
+
 # Params(t_max=3.0, output_substrate=True), seed 7: 3 simulated minutes, substrate recorded
 SHORT = "46fc7e5684390ca34ad0a251e0833fa933dd940f3c0d5db80cbd9a723eecbdab"
 # the same at A07's 30 um margin, the default until 2026-12-24 (its pin from before the
@@ -40,16 +49,16 @@ DEFAULT = "55d81d0c130998cefee7a66500896bb0b4c71a827bafee7f7fb6f3e12d286c15"
 
 def test_short_run_is_bit_identical():
     ds = woundheal.simulate(Params(t_max=3.0, output_substrate=True), seed=7)
-    assert trajectory_sha256(ds) == SHORT
+    assert trajectory_sha256(ds) == SHORT, _why()
 
 
 def test_short_run_at_30um_margin_is_bit_identical():
     ds = woundheal.simulate(Params(t_max=3.0, output_substrate=True, substrate_margin=30.0), seed=7)
-    assert trajectory_sha256(ds) == SHORT_M30
+    assert trajectory_sha256(ds) == SHORT_M30, _why()
 
 
 @pytest.mark.slow
 def test_default_run_to_closure_is_bit_identical():
     ds = woundheal.simulate(Params(), seed=0)
     assert ds.attrs["closed"] == 1 and ds.attrs["n_steps"] == 1896
-    assert trajectory_sha256(ds) == DEFAULT
+    assert trajectory_sha256(ds) == DEFAULT, _why()
