@@ -13,10 +13,11 @@ import sys
 import pytest
 
 CODE = r"""
-import hashlib
+import hashlib, sys
 import numpy as np
-from woundheal import Params, simulate
-ds = simulate(Params(N=60, t_max=6.0, relax_time=2.0), seed=5)
+from woundheal import Params
+from woundheal import simulate
+ds = simulate(Params(N=60, t_max=6.0, relax_time=2.0, **eval(sys.argv[1])), seed=5)
 h = hashlib.sha256()
 for k in sorted(ds.data_vars):
     v = np.ascontiguousarray(ds[k].values)
@@ -26,10 +27,11 @@ print(h.hexdigest())
 """
 
 
-def _digest_env(**env) -> str:
-    """The trajectory digest of CODE run in a fresh interpreter with ``env`` added."""
-    r = subprocess.run([sys.executable, "-c", CODE], env=dict(os.environ, **env), capture_output=True,
-                       text=True, timeout=600)
+def _digest_env(scene: str = "{}", **env) -> str:
+    """The trajectory digest of CODE run in a fresh interpreter with ``env`` added; ``scene``:
+    the Params overrides, as Python source."""
+    r = subprocess.run([sys.executable, "-c", CODE, scene], env=dict(os.environ, **env),
+                       capture_output=True, text=True, timeout=600)
     if r.returncode != 0:
         pytest.fail(f"simulation with {env} failed:\n{r.stderr[-2000:]}")
     return r.stdout.strip().splitlines()[-1]
@@ -55,15 +57,30 @@ def _avx512_targets() -> list:
     return [t for t in __cpu_dispatch__ if "AVX512" in t or t == "X86_V4"]
 
 
-def test_trajectory_independent_of_numpy_avx512():
-    """NumPy's AVX-512 loops of arctan2, exp, log, power, ... round some last bits unlike its
-    other loops (which call the C library), so a machine with AVX-512 once cut another wound
-    from the same tissue; the numerics call none of them outside numba kernels."""
+# the default scene's code paths, and the others a transcendental function could hide in: the
+# concave and elliptic wound cuts (cos, sin of the polar angle), curvature switching, catch
+# bonds (an exponential of the bond force) and the linear per-step probability
+SCENES = {
+    "default": "{}",
+    "flower_curvature_catch": "dict(shape='flower', flower_eps=0.2, switching='curvature', "
+                              "adhesion='catch')",
+    "ellipse_catch_printed_linear": "dict(shape='ellipse', AR=2.0, adhesion='catch_printed', "
+                                    "probability='linear', k_p=1000.0)",
+}
+
+
+@pytest.mark.parametrize("scene", sorted(SCENES))
+def test_trajectory_independent_of_numpy_avx512(scene):
+    """NumPy's AVX-512 loops of arctan2, exp, log, power, tan, ... round some last bits unlike
+    its other loops (which call the C library; its cos, sin, sqrt and hypot agree), so a machine
+    with AVX-512 once cut another wound from the same tissue; the numerics call none of them
+    outside numba kernels."""
     targets = _avx512_targets()
     if not targets:
         pytest.skip("this CPU has no AVX-512: NumPy's AVX-512 loops cannot run here")
-    assert _digest_env() == _digest_env(NPY_DISABLE_CPU_FEATURES=" ".join(targets)), \
-        "the trajectory depends on NumPy's AVX-512 loops: a transcendental ufunc outside numba"
+    code = SCENES[scene]
+    assert _digest_env(code) == _digest_env(code, NPY_DISABLE_CPU_FEATURES=" ".join(targets)), \
+        f"the {scene} trajectory depends on NumPy's AVX-512 loops: a transcendental ufunc outside numba"
 
 
 def test_polar_angle_is_the_c_library_s_atan2():
