@@ -72,8 +72,9 @@ end_of_process()
 
 
 #: what every run in a fresh process pays before any model work: the interpreter, numba's import,
-#: numba's target start-up at the first call of a cached kernel (it imports scipy.linalg for its
-#: BLAS check) and xarray's import (the trajectory is a Dataset); goal 1 cannot go below it
+#: the simulator's modules (numpy and our own), numba's target start-up at the first call of a
+#: cached kernel (it imports scipy.linalg for its BLAS check) and xarray's import (the trajectory
+#: is a Dataset); goal 1 cannot go below it
 _FLOOR_CODE = """
 import time
 t0 = time.perf_counter()
@@ -81,19 +82,21 @@ import numba
 t1 = time.perf_counter()
 import numpy as np
 from woundheal.model.simulation import _count_flag
-_count_flag(np.zeros(3, np.int8), 3, 1)
 t2 = time.perf_counter()
-import xarray
+_count_flag(np.zeros(3, np.int8), 3, 1)
 t3 = time.perf_counter()
-print(t1 - t0, t2 - t1, t3 - t2, flush=True)
+import xarray
+t4 = time.perf_counter()
+print(t1 - t0, t2 - t1, t3 - t2, t4 - t3, flush=True)
 from woundheal.cli import end_of_process   # as _RUN_CODE ends
 end_of_process()
 """
 
 
 def library_floor(n: int = 3) -> list:
-    """[(process wall, numba import, first cached kernel, xarray import)] of ``n`` fresh
-    processes (numba cache warm: one unmeasured process fills it), seconds."""
+    """[(process wall, numba import, the simulator's modules, first cached kernel, xarray
+    import)] of ``n`` fresh processes (numba cache warm: one unmeasured process fills it),
+    seconds."""
     subprocess.run([sys.executable, "-c", _FLOOR_CODE], capture_output=True, check=True)
     res = []
     for _ in range(n):
@@ -252,11 +255,12 @@ def main():
                       f"substrate, first step) {start:.2f} s + run {run:.2f} s ({n} steps, t_c = "
                       f"{tc:.1f} min, tissue from cache: {bool(hit)}); interpreter and exit "
                       f"{wall - imp - start - run:.2f} s")
-        for wall, nb, kern, xr in library_floor():
+        for wall, nb, mods, kern, xr in library_floor():
             print(f"  floor, no model work: process {wall:.2f} s wall: numba import {nb:.2f} s + "
-                  f"numba start-up at the first cached kernel {kern:.2f} s + xarray import "
-                  f"{xr:.2f} s; interpreter and exit {wall - nb - kern - xr:.2f} s (goal: the "
-                  f"whole run < 1.0 s, start-up < 0.3 s)")
+                  f"the simulator's modules {mods:.2f} s + numba start-up at the first cached "
+                  f"kernel {kern:.2f} s + xarray import {xr:.2f} s; interpreter and exit "
+                  f"{wall - nb - mods - kern - xr:.2f} s (goal: the whole run < 1.0 s, start-up "
+                  f"< 0.3 s)")
 
     print("== default scene ==")
     if not args.quick:
