@@ -93,33 +93,30 @@ end_of_process()
 """
 
 
-def library_floor(n: int = 3) -> list:
-    """[(process wall, numba import, the simulator's modules, first cached kernel, xarray
-    import)] of ``n`` fresh processes (numba cache warm: one unmeasured process fills it),
-    seconds."""
-    subprocess.run([sys.executable, "-c", _FLOOR_CODE], capture_output=True, check=True)
+def _fresh_processes(code: str, n: int, *argv: str) -> list:
+    """[(process wall s, the fields it printed)] of ``n`` fresh interpreters running ``code``
+    (the caches warm: one unmeasured process fills them)."""
+    subprocess.run([sys.executable, "-c", code, *argv], capture_output=True, check=True)
     res = []
     for _ in range(n):
         t = time.perf_counter()
-        r = subprocess.run([sys.executable, "-c", _FLOOR_CODE], capture_output=True, text=True,
+        r = subprocess.run([sys.executable, "-c", code, *argv], capture_output=True, text=True,
                            check=True)
-        res.append((time.perf_counter() - t, *(float(v) for v in r.stdout.split())))
+        res.append((time.perf_counter() - t, r.stdout.split()))
     return res
+
+
+def library_floor(n: int = 3) -> list:
+    """[(process wall, numba import, the simulator's modules, first cached kernel, xarray
+    import)] of ``n`` fresh processes, seconds."""
+    return [(wall, *(float(f) for f in v)) for wall, v in _fresh_processes(_FLOOR_CODE, n)]
 
 
 def fresh_default_run(cache: str, n: int = 3) -> list:
     """[(process wall, import, start-up, run, steps, t_c, from cache)] of ``n`` fresh processes
-    (the numba cache and the tissue cache warm: one unmeasured process fills them)."""
-    subprocess.run([sys.executable, "-c", _RUN_CODE, cache], capture_output=True, check=True)
-    res = []
-    for _ in range(n):
-        t = time.perf_counter()
-        r = subprocess.run([sys.executable, "-c", _RUN_CODE, cache], capture_output=True, text=True,
-                           check=True)
-        wall = time.perf_counter() - t
-        v = r.stdout.split()
-        res.append((wall, float(v[0]), float(v[1]), float(v[2]), int(v[3]), float(v[4]), int(v[5])))
-    return res
+    (the numba cache and the tissue cache warm)."""
+    return [(wall, float(v[0]), float(v[1]), float(v[2]), int(v[3]), float(v[4]), int(v[5]))
+            for wall, v in _fresh_processes(_RUN_CODE, n, cache)]
 
 
 def full_step_ms(p, n=100, warm=10, blocks=5):

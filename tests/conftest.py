@@ -24,18 +24,23 @@ def numeric_stack() -> dict:
     return {k: version(k) for k in PINS_VERIFIED_WITH}
 
 
+def stack_report() -> str:
+    """The installed stack against the pins' stack, one line (pytest's header, pin failures)."""
+    have = numeric_stack()
+    differ = {k: f"{have[k]} (pins: {v})" for k, v in PINS_VERIFIED_WITH.items() if have[k] != v}
+    return ("numerical stack: " + ", ".join(f"{k} {v}" for k, v in have.items()) + "; "
+            + ("bit-for-bit pins verified with this stack" if not differ else
+               "bit-for-bit pins verified with another stack: "
+               + ", ".join(f"{k} {v}" for k, v in differ.items())))
+
+
 def pytest_report_header(config):
     # when a pinned hash fails on a new machine, the first question is whether the stack or the
     # CPU changed: print both at the top of every run
     import llvmlite.binding as ll
 
-    have = numeric_stack()
     avx512 = bool(ll.get_host_cpu_features().get("avx512f"))
-    differ = {k: f"{have[k]} (pins: {v})" for k, v in PINS_VERIFIED_WITH.items() if have[k] != v}
-    return [f"numerical stack: " + ", ".join(f"{k} {v}" for k, v in have.items())
-            + f"; CPU {ll.get_host_cpu_name()}, AVX-512 {'yes' if avx512 else 'no'}",
-            "bit-for-bit pins verified with this stack" if not differ else
-            "bit-for-bit pins verified with another stack: " + ", ".join(f"{k} {v}" for k, v in differ.items())]
+    return [stack_report(), f"CPU {ll.get_host_cpu_name()}, AVX-512 {'yes' if avx512 else 'no'}"]
 
 
 @pytest.fixture

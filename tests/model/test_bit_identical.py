@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 import woundheal
-from conftest import PINS_VERIFIED_WITH, numeric_stack  # tests/conftest.py
+from conftest import stack_report  # tests/conftest.py
 from woundheal import Params
 
 # attributes that vary from run to run or from install to install
@@ -31,11 +31,9 @@ def trajectory_sha256(ds) -> str:
 
 
 def _why() -> str:
-    """The failure's first suspects: the numerical stack against the one the pins were made with."""
-    have = numeric_stack()
-    return ("trajectory differs from its pin; numerical stack " + ", ".join(f"{k} {v}" for k, v in have.items())
-            + " (pins verified with " + ", ".join(f"{k} {v}" for k, v in PINS_VERIFIED_WITH.items())
-            + "). A refactoring must not change it; a change meant to change the numbers updates the pin.")
+    """The failure's first suspect: the numerical stack against the one the pins were made with."""
+    return ("trajectory differs from its pin; " + stack_report()
+            + ". A refactoring must not change it; a change meant to change the numbers updates the pin.")
 
 
 # Params(t_max=3.0, output_substrate=True), seed 7: 3 simulated minutes, substrate recorded

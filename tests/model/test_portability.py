@@ -15,8 +15,7 @@ import pytest
 CODE = r"""
 import hashlib, sys
 import numpy as np
-from woundheal import Params
-from woundheal import simulate
+from woundheal import Params, simulate
 ds = simulate(Params(N=60, t_max=6.0, relax_time=2.0, **eval(sys.argv[1])), seed=5)
 h = hashlib.sha256()
 for k in sorted(ds.data_vars):
