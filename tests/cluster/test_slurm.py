@@ -6,7 +6,9 @@
    touching the trajectories that had already finished and without a corrupt trajectory.
 
 Skipped, saying why, if SLURM cannot be brought up here (conftest.py)."""
+import os
 import re
+import signal
 import subprocess
 import time
 from pathlib import Path
@@ -118,22 +120,40 @@ def test_small_grid_on_slurm_matches_local(slurm, local_grid, tmp_path):
         assert np.array_equal(png_pixels(png), png_pixels(png_local))
 
 
-def job_runs(wd: Path, jobid: str, batches) -> list[Path]:
-    """The trajectories a simulation job writes: its batch, from its SLURM log (the job's
-    command line names the rule simulate_<batch>), looked up in ``batches``
-    (config_simulation_batches of the working directory's config)."""
-    logs = list((wd / ".snakemake" / "slurm_logs").rglob(f"{jobid}.log"))
-    if not logs:
-        return []
-    head = logs[0].read_text(errors="replace")[:20000]
-    cmd = next((ln for ln in head.splitlines() if "--target-jobs" in ln), "")
-    m = re.search(r"simulate_(b[0-9a-f]{10})", cmd)
-    if not m:
-        return []
-    return [wd / "results" / "runs" / r / f"rep{k}.nc" for r, ks in batches[m.group(1)] for k in ks]
+def started_simulation_jobs(wd: Path) -> dict[str, str]:
+    """{SLURM jobid: simulation batch} of the simulation jobs submitted so far: the executor plugin
+    names a job's log .snakemake/slurm_logs/rule_simulate_<batch>/<jobid>.log."""
+    return {f.stem: f.parent.name.removeprefix("rule_simulate_")
+            for f in (wd / ".snakemake" / "slurm_logs").glob("rule_simulate_*/*.log")}
 
 
-def wait_for(cond, timeout, what, proc, log):
+def job_processes(jobid: str) -> list[int]:
+    """PIDs of the processes SLURM started for job ``jobid`` (SLURM_JOB_ID=<jobid> in their
+    environment), SLURM's own daemons excluded. Reads /proc: the test cluster is this node."""
+    key = f"SLURM_JOB_ID={jobid}".encode()
+    pids = []
+    for d in Path("/proc").iterdir():
+        if not d.name.isdigit():
+            continue
+        try:
+            if (d / "comm").read_text().startswith("slurm"):
+                continue
+            if key in (d / "environ").read_bytes().split(b"\0"):
+                pids.append(int(d.name))
+        except OSError:  # ended meanwhile, or a kernel thread
+            continue
+    return pids
+
+
+def signal_all(pids, sig):
+    for pid in pids:
+        try:
+            os.kill(pid, sig)
+        except ProcessLookupError:
+            pass
+
+
+def wait_for(cond, timeout, what, proc, log, poll=0.3):
     t0 = time.monotonic()
     while time.monotonic() - t0 < timeout:
         v = cond()
@@ -141,7 +161,7 @@ def wait_for(cond, timeout, what, proc, log):
             return v
         if proc.poll() is not None:
             raise AssertionError(f"snakemake ended (rc {proc.returncode}) before {what}:\n{tail(log)}")
-        time.sleep(0.3)
+        time.sleep(poll)
     kill_group(proc)
     raise AssertionError(f"no {what} within {timeout} s:\n{tail(log)}")
 
@@ -154,31 +174,40 @@ def test_cancelled_job_is_completed_by_rerun(slurm, local_grid, tmp_path):
     targets = summary_targets(wd)
     sim_batches = config_simulation_batches(load_config(wd / "config" / "config.yaml"))
     log = wd / "snakemake.cancel.out"
-    old = {j["i"] for j in squeue("i")}  # finished jobs of the other test stay listed 10 min
-
-    def jobs():
-        return [j for j in squeue("i", "T") if j["i"] not in old]
 
     with open(log, "w") as fh:
         proc = subprocess.Popen(snakemake_cmd(wd, *slurm_args(targets)), cwd=wd,
                                 stdout=fh, stderr=subprocess.STDOUT, env=snakemake_env(),
                                 start_new_session=True)
+    frozen = []
     try:
-        # a SLURM simulation job mid-run: running, with at least one of its runs finished
-        # (trajectory written) and at least one not
-        def running_with_progress():
-            for j in sorted((j for j in jobs() if j["T"] == "RUNNING"), key=lambda j: int(j["i"])):
-                runs = job_runs(wd, j["i"], sim_batches)
+        # A SLURM simulation job mid-run: at least one of its runs finished (trajectory written)
+        # and at least one not. After a job's first run (imports, kernels loaded) the rest take
+        # tens of ms each at this scale, so the file system is polled every 2 ms and the job is
+        # frozen (SIGSTOP) on sight: it cannot finish another run before scancel reaches it.
+        def mid_run():
+            nonlocal frozen
+            for jobid, batch in sorted(started_simulation_jobs(wd).items(), key=lambda kv: int(kv[0])):
+                runs = [wd / "results" / "runs" / r / f"rep{k}.nc" for r, ks in sim_batches[batch] for k in ks]
+                if not 1 <= sum(f.exists() for f in runs) < len(runs):
+                    continue
+                frozen = job_processes(jobid)
+                assert frozen, f"no process of SLURM job {jobid} in /proc"
+                signal_all(frozen, signal.SIGSTOP)
                 done = [f for f in runs if f.exists()]
-                if 1 <= len(done) < len(runs):
-                    return j["i"], done
+                if len(done) < len(runs):
+                    return jobid, done
+                signal_all(frozen, signal.SIGCONT)  # finished its last run before the freeze
+                frozen = []
             return None
 
-        victim, victim_done = wait_for(running_with_progress, 600, "SLURM job mid-run", proc, log)
-        subprocess.run(["scancel", victim], check=True, timeout=30)
+        victim, victim_done = wait_for(mid_run, 600, "SLURM job mid-run", proc, log, poll=0.002)
         at_cancel = trajectories(wd)
+        # SLURM sends the job's processes SIGCONT and SIGTERM, then SIGKILL after KillWait
+        subprocess.run(["scancel", victim], check=True, timeout=30)
         rc = proc.wait(timeout=900)
     except BaseException:
+        signal_all(frozen, signal.SIGCONT)
         kill_group(proc)
         raise
     text = log.read_text(errors="replace")
