@@ -36,11 +36,12 @@ def test_many_passes_leave_one_pending_timer():
         s._schedule_reevalutation(0.2)
     started = set(threading.enumerate()) - before  # threads that end meanwhile do not count
     assert len(started) == 1 and cls.calls == 0
-    time.sleep(0.5)
-    assert _wakeups(s._open_jobs) == 1  # one wake-up per timespan, not one per pass
-    s._schedule_reevalutation(0.05)  # the next pass after it fired starts the next timer
+    # waits rather than sleeps a fixed time: a loaded CI machine may fire a 0.2 s timer late
+    assert s._open_jobs.acquire(timeout=30)
     time.sleep(0.3)
-    assert _wakeups(s._open_jobs) == 1
+    assert _wakeups(s._open_jobs) == 0  # one wake-up per timespan, not one per pass
+    s._schedule_reevalutation(0.05)  # the next pass after it fired starts the next timer
+    assert s._open_jobs.acquire(timeout=30)
     # timers are per scheduler, and daemon threads (they never hold up the exit)
     a, b = cls(), cls()
     before = set(threading.enumerate())
