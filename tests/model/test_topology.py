@@ -163,8 +163,9 @@ def test_length_screen_decides_as_hypot(dx, dy, L, ulps):
     """The squared-length screen of the refinement and T1 scans (_len_cmp) gives hypot's
     comparison with the threshold in every case, lengths a few ulps from it included: it is
     what keeps those scans bit for bit the code that called hypot on every edge."""
-    l = float(np.hypot(dx, dy))
-    near = float(np.nextafter(l, np.inf if ulps > 0 else -np.inf)) if np.isfinite(l) else L
-    for thr in (L, l, near, l * (1 + 1e-10), l * (1 - 1e-10)):
-        if np.isfinite(thr):
-            assert topology._len_cmp(dx, dy, thr) == _hypot_cmp(dx, dy, thr), (dx, dy, thr)
+    with np.errstate(over="ignore"):  # lengths past the largest double are among the cases
+        l = float(np.hypot(dx, dy))
+        near = float(np.nextafter(l, np.inf if ulps > 0 else -np.inf)) if np.isfinite(l) else L
+        for thr in (L, l, near, l * (1 + 1e-10), l * (1 - 1e-10)):
+            if np.isfinite(thr):
+                assert topology._len_cmp(dx, dy, thr) == _hypot_cmp(dx, dy, thr), (dx, dy, thr)
