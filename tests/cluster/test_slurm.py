@@ -186,22 +186,20 @@ def test_cancelled_job_is_completed_by_rerun(slurm, local_grid, tmp_path):
         # tens of ms each at this scale, so the file system is polled every 2 ms and the job is
         # frozen (SIGSTOP) on sight: it cannot finish another run before scancel reaches it.
         def mid_run():
-            nonlocal frozen
             for jobid, batch in sorted(started_simulation_jobs(wd).items(), key=lambda kv: int(kv[0])):
                 runs = [wd / "results" / "runs" / r / f"rep{k}.nc" for r, ks in sim_batches[batch] for k in ks]
                 if not 1 <= sum(f.exists() for f in runs) < len(runs):
                     continue
-                frozen = job_processes(jobid)
-                assert frozen, f"no process of SLURM job {jobid} in /proc"
-                signal_all(frozen, signal.SIGSTOP)
+                pids = job_processes(jobid)
+                assert pids, f"no process of SLURM job {jobid} in /proc"
+                signal_all(pids, signal.SIGSTOP)
                 done = [f for f in runs if f.exists()]
                 if len(done) < len(runs):
-                    return jobid, done
-                signal_all(frozen, signal.SIGCONT)  # finished its last run before the freeze
-                frozen = []
+                    return jobid, done, pids
+                signal_all(pids, signal.SIGCONT)  # finished its last run before the freeze
             return None
 
-        victim, victim_done = wait_for(mid_run, 600, "SLURM job mid-run", proc, log, poll=0.002)
+        victim, victim_done, frozen = wait_for(mid_run, 600, "SLURM job mid-run", proc, log, poll=0.002)
         at_cancel = trajectories(wd)
         # SLURM sends the job's processes SIGCONT and SIGTERM, then SIGKILL after KillWait
         subprocess.run(["scancel", victim], check=True, timeout=30)
